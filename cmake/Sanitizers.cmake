@@ -1,0 +1,12 @@
+# Sanitizer builds are one option away (STYLE.md): address+undefined for the core and CLI, thread for the app.
+if(SEAMSTER_SANITIZE_ADDRESS AND SEAMSTER_SANITIZE_THREAD)
+  message(FATAL_ERROR "AddressSanitizer and ThreadSanitizer cannot be combined; pick one")
+endif()
+if(SEAMSTER_SANITIZE_ADDRESS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SEAMSTER_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()

@@ -1,0 +1,67 @@
+// seamster-cli: every capability of Seamster, scriptable and headless.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "args.h"
+#include "commands.h"
+
+namespace seamster::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"validate", "check pattern documents and report every problem with its location", runValidate},
+    {"info", "summarise a pattern: panels, areas, perimeters, seams and their length mismatch", runInfo},
+};
+
+void printOverview(std::ostream& out) {
+  out << "Usage: seamster-cli COMMAND [ARGS...]\n       seamster-cli --version\n\nCommands:\n";
+  for (const Command& c : kCommands) {
+    std::string name = "  " + std::string(c.name);
+    name.resize(14, ' ');
+    out << name << c.summary << "\n";
+  }
+  out << "\nRun 'seamster-cli COMMAND --help' for a command's options.\n"
+         "Exit codes: 0 success, 1 invalid input, 2 usage error.\n";
+}
+
+int dispatch(int argc, char** argv) {
+  if (argc < 2) {
+    printOverview(std::cerr);
+    return kExitUsage;
+  }
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    printOverview(std::cout);
+    return kExitOk;
+  }
+  if (first == "--version") {
+    std::cout << "seamster-cli " SEAMSTER_VERSION "\n";
+    return kExitOk;
+  }
+  for (const Command& c : kCommands)
+    if (first == c.name) {
+      try {
+        return c.run(CommandArgs(argv + 2, argv + argc));
+      } catch (const UsageError& e) {
+        std::cerr << "error: " << e.what() << "\n(run 'seamster-cli " << c.name << " --help')\n";
+        return kExitUsage;
+      }
+    }
+  std::cerr << "error: unknown command '" << first << "'\n";
+  printOverview(std::cerr);
+  return kExitUsage;
+}
+
+}  // namespace
+}  // namespace seamster::cli
+
+int main(int argc, char** argv) {
+  try {
+    return seamster::cli::dispatch(argc, argv);
+  } catch (const std::exception& e) {
+    // Last line of defence: a bug must still give a message and a non-zero code, not a crash.
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return 3;
+  }
+}

@@ -1,0 +1,3 @@
+seamster_module(NAME geometry
+  SOURCES bezier.cpp polygon.cpp
+  PUBLIC_DEPS seamster::core)
