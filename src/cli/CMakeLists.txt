@@ -3,7 +3,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(seamster-cli ${cli_sources})
 target_compile_definitions(seamster-cli PRIVATE SEAMSTER_VERSION="${PROJECT_VERSION}"
   SEAMSTER_BODIES="${PROJECT_SOURCE_DIR}/bodies")
-foreach(module io pattern mesh body blocks sim collar pucker render)
+foreach(module io assetio pattern mesh body blocks sim collar pucker render)
   if(TARGET seamster_${module})
     target_link_libraries(seamster-cli PRIVATE seamster_${module})
   endif()
