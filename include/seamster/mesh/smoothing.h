@@ -1,0 +1,24 @@
+// Laplacian smoothing (thesis §3.1.2, §3.1.3). Mesh: X ← X + λ·((1/n) Σ P_i − X) over the n edge neighbours,
+// iterated, with chosen vertices fixed (boundary, seams, fold lines). Curve: X ← X + λ·(½(X_prev + X_next) − X)
+// with the end points fixed.
+#pragma once
+
+#include <vector>
+
+#include "seamster/core/types.h"
+#include "seamster/mesh/tri_mesh.h"
+
+namespace seamster {
+
+/// Smooths a 2D mesh in place. fixed[v] keeps v still. A move that would turn an incident triangle
+/// clockwise (fold the mesh) is not taken, so a valid mesh stays valid.
+void smoothLaplacian(std::vector<Vec2>& points, const std::vector<Triangle>& triangles,
+                     const std::vector<bool>& fixed, double lambda, int iterations);
+/// Smooths a 3D mesh in place (no fold check: a surface has no orientation test in 3D).
+void smoothLaplacian(TriMesh& mesh, const std::vector<bool>& fixed, double lambda, int iterations);
+
+/// Smooths an open polyline in place, end points fixed.
+void smoothCurve(std::vector<Vec3>& points, double lambda, int iterations);
+void smoothCurve(std::vector<Vec2>& points, double lambda, int iterations);
+
+}  // namespace seamster
