@@ -311,7 +311,18 @@ PatternLoad parsePattern(const std::string& text) {
     // nlohmann's message ends with the reason after "; "; keep that part, locate it ourselves.
     std::string why = e.what();
     if (auto pos = why.find(": syntax error"); pos != std::string::npos) why = why.substr(pos + 2);
+    const std::size_t start = e.byte > 8 ? e.byte - 8 : 0;
+    const std::string near = text.substr(start, 16);
+    if (near.find("NaN") != std::string::npos || near.find("Infinity") != std::string::npos)
+      why += " (NaN and Infinity are not numbers in JSON)";
     out.error(lineColumn(text, e.byte > 0 ? e.byte - 1 : 0), "malformed JSON: " + why);
+    return result;
+  } catch (const json::exception& e) {
+    // A number too large for a double (e.g. 1e999) would become infinite: refuse it, and point at it.
+    std::string why = e.what(), location;
+    if (auto q0 = why.find('\''), q1 = why.rfind('\''); q0 != std::string::npos && q1 > q0)
+      if (auto at = text.find(why.substr(q0 + 1, q1 - q0 - 1)); at != std::string::npos) location = lineColumn(text, at);
+    out.error(location, "number is not finite (too large for a double): " + why.substr(why.find(']') + 2));
     return result;
   }
   JsonReader r(out);

@@ -60,10 +60,12 @@ struct Checker {
       const Vec2& p = b.controls[k];
       if (!finite(p))
         out.error(at + "/controls/" + std::to_string(k), "control point is not a finite number");
-      else if (p.cwiseAbs().maxCoeff() > lim.maxCoordinate_mm)
+      else if (p.cwiseAbs().maxCoeff() > lim.maxCoordinate_mm) {
         out.error(at + "/controls/" + std::to_string(k),
                   "control point (" + fmt(p.x()) + ", " + fmt(p.y()) + ") mm is absurdly far away (> " +
                       fmt(lim.maxCoordinate_mm / 1000) + " m): wrong units?");
+        return;  // one message per segment is enough
+      }
     }
   }
 
