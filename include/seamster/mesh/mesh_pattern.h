@@ -14,9 +14,9 @@ struct MeshOptions {
   double minAngle_deg = 25.0;   ///< refinement angle bound (at most 30°); boundary corners may go below it
   int smoothIterations = 0;     ///< mesh Laplacian smoothing passes after meshing (§3.1.2)
   double smoothLambda = 0.5;    ///< Laplacian step 0 < λ < 1
-  /// Lloyd relaxation passes of the interior vertices, part of meshing: plain Delaunay refinement gives
-  /// Q ≈ 0.8, these bring it above 0.9 (docs/meshing.md has the measured trade-off).
-  int relaxIterations = 10;
+  /// Relaxation passes of the interior (Steiner) vertices, part of meshing: Delaunay refinement alone gives
+  /// Q ≈ 0.91, five passes ≈ 0.96 (docs/meshing.md has the measured trade-off).
+  int relaxIterations = 5;
 };
 
 /// Triangulates every panel of `doc` and resolves its seams. Outline corners, seam ends, junction points

@@ -10,11 +10,12 @@
 
 namespace seamster {
 
-/// Smooths a 2D mesh in place. fixed[v] keeps v still. A move that would turn an incident triangle
-/// clockwise (fold the mesh) is not taken, so a valid mesh stays valid.
+/// Smooths a 2D mesh in place, one vertex after the other. fixed[v] keeps v still. A move is kept only when
+/// the summed quality q of the vertex's triangles does not fall and none of them turns clockwise, so the mesh
+/// stays valid and its quality Q = mean q never falls.
 void smoothLaplacian(std::vector<Vec2>& points, const std::vector<Triangle>& triangles,
                      const std::vector<bool>& fixed, double lambda, int iterations);
-/// Smooths a 3D mesh in place (no fold check: a surface has no orientation test in 3D).
+/// Smooths a 3D mesh in place, with the same quality guard (no fold test: a surface has no orientation).
 void smoothLaplacian(TriMesh& mesh, const std::vector<bool>& fixed, double lambda, int iterations);
 
 /// Smooths an open polyline in place, end points fixed.

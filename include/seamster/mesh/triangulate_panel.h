@@ -1,6 +1,6 @@
 // Triangulation of one planar region: a closed boundary polygon whose edges are kept exactly as given
 // (never split), constrained polylines inside it, and Delaunay refinement with size and angle criteria
-// followed by Lloyd relaxation of the free vertices. CGAL does the work inside the .cpp.
+// followed by Laplacian relaxation of the free vertices. CGAL does the work inside the .cpp.
 #pragma once
 
 #include <optional>
@@ -15,7 +15,7 @@ namespace seamster {
 struct TriangulationOptions {
   double edgeLength = 10.0;     ///< target edge length of the interior triangles
   double minAngle_deg = 25.0;   ///< Delaunay refinement angle bound, clamped to 30°
-  int relaxIterations = 10;     ///< Lloyd passes over vertices that lie on no constraint
+  int relaxIterations = 5;      ///< guarded Laplacian passes (λ = 0.5) over vertices on no constraint
 };
 
 struct PlanarMesh {
