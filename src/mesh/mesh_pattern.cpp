@@ -146,6 +146,7 @@ GarmentMesh meshPattern(const PatternDocument& doc, const MeshOptions& options, 
     }
     PanelMeshInfo info;
     info.name = panel.name;
+    info.outlineSegments = static_cast<int>(panel.outline.size());
     info.firstVertex = mesh.vertexCount();
     info.vertexCount = static_cast<int>(planar->points.size());
     info.firstTriangle = mesh.triangleCount();

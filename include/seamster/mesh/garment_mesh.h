@@ -21,6 +21,7 @@ struct PanelMeshInfo {
   std::string name;
   int firstVertex = 0, vertexCount = 0;      ///< the panel's vertices are [firstVertex, firstVertex + vertexCount)
   int firstTriangle = 0, triangleCount = 0;
+  int outlineSegments = 0;                   ///< the panel's outline segment count (boundary positions wrap at it)
   std::vector<BoundaryVertex> boundary;      ///< outline vertices in loop order (counter-clockwise)
   std::vector<std::vector<int>> internalLines;  ///< per internal line, its vertices in order along the line
 };
