@@ -1,0 +1,158 @@
+#include "implicit_euler.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+namespace seamster::sim {
+
+ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int maxIterations, double tolerance)
+    : maxIterations_(std::max(1, maxIterations)), tolerance_(tolerance) {
+  const int nv = model.vertexCount();
+  const SpringSet& sp = model.springs;
+  // Columns of row r: the other ends of r's springs, ascending and unique.
+  std::vector<std::vector<int>> columns(static_cast<size_t>(nv));
+  for (int i = 0; i < sp.size(); ++i) {
+    columns[sp.a[i]].push_back(sp.b[i]);
+    columns[sp.b[i]].push_back(sp.a[i]);
+  }
+  rowStart_.assign(static_cast<size_t>(nv) + 1, 0);
+  for (int r = 0; r < nv; ++r) {
+    auto& c = columns[r];
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    rowStart_[r + 1] = rowStart_[r] + static_cast<int>(c.size());
+    column_.insert(column_.end(), c.begin(), c.end());
+  }
+  auto slot = [&](int row, int col) {
+    const auto first = column_.begin() + rowStart_[row], last = column_.begin() + rowStart_[row + 1];
+    return static_cast<int>(std::lower_bound(first, last, col) - column_.begin());
+  };
+  slotInA_.resize(static_cast<size_t>(sp.size()));
+  slotInB_.resize(static_cast<size_t>(sp.size()));
+  for (int i = 0; i < sp.size(); ++i) {
+    slotInA_[i] = slot(sp.a[i], sp.b[i]);
+    slotInB_[i] = slot(sp.b[i], sp.a[i]);
+  }
+  springForce_.resize(static_cast<size_t>(sp.size()));
+  springDx_.resize(static_cast<size_t>(sp.size()));
+  springBlock_.resize(static_cast<size_t>(sp.size()));
+  diagonal_.resize(static_cast<size_t>(nv));
+  preconditioner_.resize(static_cast<size_t>(nv));
+  offDiagonal_.resize(column_.size());
+  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &filterNormal_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
+  filterKind_.assign(static_cast<size_t>(nv), 0);
+  pressed_.assign(static_cast<size_t>(nv), 0.0);
+}
+
+Vec3 ImplicitEulerIntegrator::filtered(int v, const Vec3& value) const {
+  switch (filterKind_[v]) {
+    case 1: return value - filterNormal_[v] * filterNormal_[v].dot(value);
+    case 2: return Vec3::Zero();
+    default: return value;
+  }
+}
+
+void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs& in, double h) {
+  const SpringSet& sp = in.model.springs;
+  // Per spring: force on a, ∂F_a/∂x_a, and its block h ∂F/∂v + h² ∂F/∂x (independent, so parallel).
+  in.pool.parallelFor(sp.size(), [&](int begin, int end) {
+    for (int i = begin; i < end; ++i) {
+      const int a = sp.a[i], b = sp.b[i];
+      const SpringParameters& p = sp.params[i];
+      springForce_[i] = springForce(p, state.x[a], state.x[b], state.v[a], state.v[b]);
+      springDx_[i] = springPositionJacobian(p, state.x[a], state.x[b]);
+      springBlock_[i] = h * springVelocityJacobian(p, state.x[a], state.x[b]) + h * h * springDx_[i];
+    }
+  });
+  // Per row, gathered in the fixed order of the incident-spring list (deterministic, race-free):
+  //   A_rr = m_r (1 + h·drag) I − Σ block,  A_ro = + block,  b_r = h (f_r + h Σ ∂F/∂x (v_r − v_o)).
+  in.pool.parallelFor(in.model.vertexCount(), [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) {
+      const double m = in.model.mass[r];
+      Mat3 diag = m * (1.0 + h * in.airDrag) * Mat3::Identity();
+      for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) offDiagonal_[k].setZero();
+      Vec3 force = m * (in.gravity - in.airDrag * state.v[r]);
+      Vec3 stiffnessTimesV = Vec3::Zero();
+      for (int i : in.model.incident[r]) {
+        const bool isA = sp.a[i] == r;
+        const int other = isA ? sp.b[i] : sp.a[i];
+        diag -= springBlock_[i];
+        offDiagonal_[isA ? slotInA_[i] : slotInB_[i]] += springBlock_[i];
+        force += isA ? springForce_[i] : Vec3(-springForce_[i]);
+        stiffnessTimesV += springDx_[i] * (state.v[r] - state.v[other]);
+      }
+      diagonal_[r] = diag;
+      preconditioner_[r] = diag.inverse();
+      rhs_[r] = h * (force + h * stiffnessTimesV);
+      // Filter: pinned vertices do not move; a resting contact pushed into its collider keeps Δv·n = 0.
+      filterKind_[r] = 0;
+      pressed_[r] = 0.0;
+      if (in.pinned[r]) {
+        filterKind_[r] = 2;
+      } else if (in.contacts.touching[r] && force.dot(in.contacts.normal[r]) < 0.0) {
+        filterKind_[r] = 1;
+        filterNormal_[r] = in.contacts.normal[r];
+        pressed_[r] = -h * force.dot(in.contacts.normal[r]) / m;
+      }
+    }
+  });
+}
+
+void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const {
+  pool.parallelFor(static_cast<int>(p.size()), [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) {
+      Vec3 sum = diagonal_[r] * p[r];
+      for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) sum += offDiagonal_[k] * p[column_[k]];
+      out[r] = filtered(r, sum);
+    }
+  });
+}
+
+StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in, double h) {
+  assemble(state, in, h);
+  const int nv = in.model.vertexCount();
+  WorkerPool& pool = in.pool;
+  // Modified preconditioned CG (Baraff & Witkin 1998 §5.3) with the constrained components held at zero.
+  std::fill(dv_.begin(), dv_.end(), Vec3::Zero());
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      r_[v] = filtered(v, rhs_[v]);
+      c_[v] = filtered(v, preconditioner_[v] * r_[v]);
+    }
+  });
+  const double delta0 = pool.parallelSum(nv, [&](int v) { return r_[v].dot(preconditioner_[v] * r_[v]); });
+  double deltaNew = pool.parallelSum(nv, [&](int v) { return r_[v].dot(c_[v]); });
+  StepReport report;
+  const double threshold = tolerance_ * tolerance_ * delta0;
+  while (deltaNew > threshold && report.iterations < maxIterations_) {
+    multiply(c_, q_, pool);
+    const double cq = pool.parallelSum(nv, [&](int v) { return c_[v].dot(q_[v]); });
+    if (!(cq > 0.0)) break;  // lost positive definiteness to round-off: keep the best iterate so far
+    const double alpha = deltaNew / cq;
+    pool.parallelFor(nv, [&](int begin, int end) {
+      for (int v = begin; v < end; ++v) {
+        dv_[v] += alpha * c_[v];
+        r_[v] -= alpha * q_[v];
+        s_[v] = preconditioner_[v] * r_[v];
+      }
+    });
+    const double deltaOld = deltaNew;
+    deltaNew = pool.parallelSum(nv, [&](int v) { return r_[v].dot(s_[v]); });
+    const double beta = deltaNew / deltaOld;
+    pool.parallelFor(nv, [&](int begin, int end) {
+      for (int v = begin; v < end; ++v) c_[v] = filtered(v, s_[v] + beta * c_[v]);
+    });
+    ++report.iterations;
+  }
+  report.residual = delta0 > 0.0 ? std::sqrt(std::max(deltaNew, 0.0) / delta0) : 0.0;
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      state.v[v] += dv_[v];
+      state.x[v] += h * state.v[v];
+    }
+  });
+  return report;
+}
+
+}  // namespace seamster::sim

@@ -1,0 +1,282 @@
+#include "seamster/sim/solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "cloth_model.h"
+#include "cloth_state.h"
+#include "collider_response.h"
+#include "implicit_euler.h"
+#include "seam_welds.h"
+#include "self_collision.h"
+#include "worker_pool.h"
+#include "xpbd.h"
+
+namespace seamster::sim {
+namespace {
+
+// A step is a blow-up when anything is not finite, a point moves faster than this (m/s; cloth in a sewing
+// scene moves centimetres per second) or a structural spring grows past this multiple of its rest length.
+constexpr double kBlowUpSpeed = 50.0;
+constexpr double kBlowUpStretch = 10.0;
+// Frames of draping before the settle test may pass: gravity has only just been switched on.
+constexpr int kMinDrapingFrames = 3;
+// The thesis's sewing efficiency threshold: mean seam gap below 4 % of its start (§4.6.3).
+constexpr double kEfficiencyFraction = 0.04;
+
+void validate(const SimSetup& s) {
+  const int nv = s.vertexCount();
+  auto fail = [](const std::string& what) { throw std::invalid_argument("sim setup: " + what); };
+  if (static_cast<int>(s.flat.size()) != nv || static_cast<int>(s.panelOf.size()) != nv)
+    fail("positions, flat positions and panel indices differ in count");
+  for (int v = 0; v < nv; ++v) {
+    if (!s.positions[v].allFinite() || !s.flat[v].allFinite()) fail("vertex " + std::to_string(v) + " is not finite");
+    if (s.panelOf[v] < 0 || s.panelOf[v] >= static_cast<int>(s.panelFabrics.size()))
+      fail("vertex " + std::to_string(v) + " has no fabric");
+  }
+  if (s.panelGrain.size() != s.panelFabrics.size()) fail("one grain direction per panel is needed");
+  auto inRange = [&](int v) { return v >= 0 && v < nv; };
+  for (const Triangle& t : s.triangles)
+    if (!inRange(t[0]) || !inRange(t[1]) || !inRange(t[2])) fail("a triangle refers to a missing vertex");
+  for (const SeamPairing& seam : s.seams) {
+    if (seam.sideA.size() != seam.sideB.size()) fail("seam '" + seam.name + "' has sides of different counts");
+    for (size_t i = 0; i < seam.sideA.size(); ++i)
+      if (!inRange(seam.sideA[i]) || !inRange(seam.sideB[i])) fail("seam '" + seam.name + "' refers to a missing vertex");
+  }
+  for (int v : s.pinned)
+    if (!inRange(v)) fail("a pinned vertex is missing");
+  if (!(s.integrator.frameTime > 0.0) || s.integrator.substeps < 1) fail("frame time and substeps must be positive");
+}
+
+}  // namespace
+
+class SolverState {
+ public:
+  explicit SolverState(SimSetup s)
+      : setup(std::move(s)),
+        model(buildClothModel(setup)),
+        pool(setup.threads),
+        welds(setup.vertexCount()),
+        selfCollision(setup, model),
+        substeps(setup.integrator.substeps) {
+    const int nv = setup.vertexCount();
+    state.x = setup.positions;
+    state.v.assign(static_cast<size_t>(nv), Vec3::Zero());
+    pinned.assign(static_cast<size_t>(nv), 0);
+    for (int v : setup.pinned) pinned[v] = 1;
+    contacts.touching.assign(static_cast<size_t>(nv), 0);
+    contacts.normal.assign(static_cast<size_t>(nv), Vec3::UnitY());
+    contacts.pressed.assign(static_cast<size_t>(nv), 0.0);
+    if (setup.integrator.kind == IntegratorKind::ImplicitEuler)
+      implicit.emplace(model, setup.integrator.iterations, setup.integrator.tolerance);
+    else
+      xpbd.emplace(model, setup.integrator.iterations);
+  }
+
+  SimSetup setup;
+  ClothModel model;
+  WorkerPool pool;
+  ClothState state;
+  std::vector<char> pinned;
+  ContactSet contacts;
+  SeamWelds welds;
+  SelfCollision selfCollision;
+  std::optional<ImplicitEulerIntegrator> implicit;
+  std::optional<XpbdIntegrator> xpbd;
+  int substeps;
+  int drapingFrames = 0;
+  double startGap = 0.0;
+  std::vector<Solver::EdgeRest> edges;
+
+  double meanGap() const {
+    if (model.seamPairs.empty()) return 0.0;
+    double sum = 0.0;
+    for (const SeamPair& p : model.seamPairs) sum += (state.x[p.a] - state.x[p.b]).norm();
+    return sum / static_cast<double>(model.seamPairs.size());
+  }
+
+  bool healthy() const {
+    for (int v = 0; v < model.vertexCount(); ++v)
+      if (!state.x[v].allFinite() || !state.v[v].allFinite() || state.v[v].norm() > kBlowUpSpeed) return false;
+    const SpringSet& sp = model.springs;
+    for (int i = 0; i < sp.structuralEnd; ++i)
+      if ((state.x[sp.a[i]] - state.x[sp.b[i]]).norm() > kBlowUpStretch * sp.params[i].rest) return false;
+    return true;
+  }
+
+  // One time step of length h: integrate, collide, snap and weld seams.
+  void timeStep(double h, const Vec3& gravity) {
+    const StepInputs in{model, pinned, contacts, gravity, setup.integrator.airDrag, pool};
+    const std::vector<double>* filterPressed = nullptr;
+    if (implicit) {
+      implicit->step(state, in, h);
+      filterPressed = &implicit->pressed();
+    } else {
+      xpbd->step(state, in, h);
+    }
+    if (setup.collision.selfCollision) selfCollision.resolve(state, welds, pool);
+    respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed, contacts, pool);
+    welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
+    welds.enforce(state, model.mass, pinned);
+  }
+
+  FrameMeasures measure(const std::vector<Vec3>& previous) const {
+    FrameMeasures m;
+    const SpringSet& sp = model.springs;
+    for (int i = 0; i < sp.size(); ++i) {
+      const double e = springEnergy(sp.params[i], state.x[sp.a[i]], state.x[sp.b[i]]);
+      if (i < sp.structuralEnd) m.structuralEnergy += e;
+      else if (i < sp.bendingEnd) m.bendingEnergy += e;
+      else m.sewingForceMean += sp.params[i].stiffness * std::abs((state.x[sp.a[i]] - state.x[sp.b[i]]).norm() - sp.params[i].rest);
+    }
+    if (sp.size() > sp.bendingEnd) m.sewingForceMean /= static_cast<double>(sp.size() - sp.bendingEnd);
+    for (const SeamPair& p : model.seamPairs) {
+      const double gap = (state.x[p.a] - state.x[p.b]).norm();
+      m.seamGapMean += gap;
+      m.seamGapMax = std::max(m.seamGapMax, gap);
+      if (gap > setup.stop.openGap) ++m.openSeamPairs;
+    }
+    if (!model.seamPairs.empty()) m.seamGapMean /= static_cast<double>(model.seamPairs.size());
+    int moving = 0;
+    for (int v = 0; v < model.vertexCount(); ++v)
+      if ((state.x[v] - previous[v]).norm() > setup.stop.settleMove) ++moving;
+    m.movingFraction = model.vertexCount() > 0 ? static_cast<double>(moving) / model.vertexCount() : 0.0;
+    return m;
+  }
+
+  bool seamsClosed() const {
+    for (const SeamPair& p : model.seamPairs)
+      if (p.weld ? !welds.welded(p.a, p.b) : (state.x[p.a] - state.x[p.b]).norm() > setup.stop.openGap) return false;
+    return true;
+  }
+};
+
+Solver::Solver(SimSetup setup) {
+  validate(setup);
+  state_ = std::make_unique<SolverState>(std::move(setup));
+  SolverState& s = *state_;
+  const PushOut pushed = pushOutOfColliders(s.state.x, s.setup.colliders, s.setup.collision.skinOffset);
+  if (pushed.vertices > 0) {
+    std::ostringstream msg;
+    msg << pushed.vertices << " vertices started inside a collider (deepest " << pushed.maxDepth * 1e3
+        << " mm) and were pushed out before the first step";
+    warnings_.push_back(msg.str());
+  }
+  if (s.model.skippedSewingEdges > 0)
+    warnings_.push_back(std::to_string(s.model.skippedSewingEdges) +
+                        " seam edge pairs lie on no boundary triangle and got no sewing springs");
+  s.startGap = s.meanGap();
+  for (int i = 0; i < s.model.springs.structuralEnd; ++i)
+    s.edges.push_back({s.model.springs.a[i], s.model.springs.b[i], s.model.springs.params[i].rest});
+  auto first = std::make_shared<SimFrame>();
+  first->positions = s.state.x;
+  first->phase = s.model.seamPairs.empty() ? SimPhase::Draping : SimPhase::Sewing;
+  first->measures = s.measure(s.state.x);
+  first->measures.movingFraction = 1.0;
+  first->sewingEfficiencySteps = s.startGap <= 0.0 ? 0 : -1;
+  frame_ = first;
+}
+
+Solver::~Solver() = default;
+
+const SimSetup& Solver::setup() const { return state_->setup; }
+const std::vector<Solver::EdgeRest>& Solver::structuralEdges() const { return state_->edges; }
+
+std::vector<int> Solver::weldRoot() const {
+  std::vector<int> roots(static_cast<size_t>(state_->setup.vertexCount()));
+  for (int v = 0; v < static_cast<int>(roots.size()); ++v) roots[v] = state_->welds.root(v);
+  return roots;
+}
+
+FramePtr Solver::step() {
+  if (finished()) return frame_;
+  SolverState& s = *state_;
+  const SimFrame& last = *frame_;
+  auto next = std::make_shared<SimFrame>(last);
+  const bool sewing = last.phase == SimPhase::Sewing;
+  const Vec3 gravity = sewing && !s.setup.sewing.gravityWhileSewing ? Vec3::Zero() : s.setup.gravity;
+  const double multiple = s.setup.sewing.schedule.stiffnessAt(sewing ? last.frame : s.setup.sewing.schedule.rampFrames);
+  applySewingStiffness(s.model, multiple, s.setup.sewing.dampingRatio);
+
+  // Keep the frame's start so a blow-up can be rolled back and retried with half the step (item 6).
+  const ClothState saved = s.state;
+  const ContactSet savedContacts = s.contacts;
+  const SeamWelds savedWelds = s.welds;
+  bool ok = false;
+  while (!ok) {
+    const double h = s.setup.integrator.frameTime / s.substeps;
+    ok = true;
+    long steps = next->steps;
+    long efficiency = next->sewingEfficiencySteps;
+    for (int k = 0; k < s.substeps && ok; ++k) {
+      s.timeStep(h, gravity);
+      ++steps;
+      if (efficiency < 0 && s.meanGap() < kEfficiencyFraction * s.startGap) efficiency = steps;
+      ok = s.healthy();
+    }
+    if (ok) {
+      next->steps = steps;
+      next->sewingEfficiencySteps = efficiency;
+      break;
+    }
+    s.state = saved;
+    s.contacts = savedContacts;
+    s.welds = savedWelds;
+    next->steps = steps;  // the failed attempt's steps were spent; report them
+    if (next->retries >= s.setup.integrator.maxRetries) {
+      next->status = SimStatus::Failed;
+      warnings_.push_back("frame " + std::to_string(last.frame + 1) + " blew up at every time step down to " +
+                          std::to_string(h) + " s; stopped at the last good frame");
+      frame_ = next;
+      return frame_;
+    }
+    ++next->retries;
+    s.substeps *= 2;
+    warnings_.push_back("frame " + std::to_string(last.frame + 1) + " blew up; retried with " +
+                        std::to_string(s.substeps) + " steps per frame");
+  }
+
+  next->frame = last.frame + 1;
+  next->time = last.time + s.setup.integrator.frameTime;
+  next->measures = s.measure(last.positions);
+  next->measures.sewingStiffness = multiple;
+  next->positions = s.state.x;
+  if (sewing && (s.seamsClosed() || next->frame >= s.setup.sewing.sewingFrameLimit)) {
+    if (!s.seamsClosed())
+      warnings_.push_back(std::to_string(next->measures.openSeamPairs) + " seam pairs still open after " +
+                          std::to_string(next->frame) + " frames of sewing; draping anyway");
+    next->phase = SimPhase::Draping;
+  } else if (!sewing) {
+    ++s.drapingFrames;
+    if (s.drapingFrames >= kMinDrapingFrames && next->measures.movingFraction < s.setup.stop.settleFraction)
+      next->status = SimStatus::Settled;
+  }
+  if (next->status == SimStatus::Running && next->frame >= s.setup.stop.maxFrames) next->status = SimStatus::FrameLimit;
+  frame_ = next;
+  return frame_;
+}
+
+FramePtr Solver::run(const std::function<bool(const FramePtr&)>& onFrame) {
+  while (!finished()) {
+    step();
+    if (onFrame && !onFrame(frame_)) break;
+  }
+  return frame_;
+}
+
+const char* toString(SimStatus status) {
+  switch (status) {
+    case SimStatus::Running: return "running";
+    case SimStatus::Settled: return "settled";
+    case SimStatus::FrameLimit: return "frame_limit";
+    case SimStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+const char* toString(SimPhase phase) { return phase == SimPhase::Sewing ? "sewing" : "draping"; }
+
+}  // namespace seamster::sim
