@@ -1,0 +1,185 @@
+// The parametric mannequin: sizes → implicit body → mesh → (measure → correct)*. See body/mannequin.h.
+#include "seamster/body/mannequin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "mannequin_mesher.h"
+#include "mannequin_shape.h"
+#include "seamster/body/size_chart.h"
+
+namespace seamster {
+namespace {
+
+using mannequin::BodyShape;
+using mannequin::Ellipsoid;
+using mannequin::Limb;
+using mannequin::TorsoSection;
+
+constexpr double kPi = std::numbers::pi;
+
+// A torso section of the wanted girth: depth = ratio × width, superellipse exponent n.
+TorsoSection section(double y, double girth, double depthRatio, double n, double centreZ) {
+  const double unit = mannequin::superellipsePerimeter(1.0, depthRatio, n);
+  const double a = girth / unit;
+  return {y, a, depthRatio * a, centreZ, n};
+}
+
+// Heights of the landmarks (mm above the floor) the shape is built round.
+struct Levels {
+  double crotch, hip, waist, underbust, bust, armpit, shoulder, nape, head_top;
+};
+
+Levels levelsFor(const Measurements& d, const BodyProportions& p) {
+  Levels l;
+  l.crotch = d.inside_leg_length;
+  l.waist = d.inside_leg_length + p.body_rise;
+  l.hip = l.waist - std::min(p.waist_to_hip, 0.8 * p.body_rise);
+  l.nape = l.waist + d.back_waist_length;
+  l.bust = l.nape - p.armscye_depth - 20.0;  // bust points just below the bust (underarm) line
+  l.underbust = l.bust - 0.35 * (l.bust - l.waist);
+  l.armpit = l.bust + 0.3 * (l.nape - l.bust);
+  l.shoulder = l.nape - 45.0;
+  l.head_top = d.height;
+  return l;
+}
+
+BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
+  const Levels y = levelsFor(d, p);
+  BodyShape body;
+
+  // Torso: a seat that sits back at the hip, a chest forward at the bust. The bust, waist and hip keys
+  // are local extremes of the girth profile (cosine interpolation has zero slope at every key).
+  const TorsoSection hip = section(y.hip, d.hip_girth, 0.78, 2.3, -0.08 * d.hip_girth / (2 * kPi));
+  const TorsoSection bust = section(y.bust, d.bust_girth, 0.72, 2.2, 0.06 * d.bust_girth / (2 * kPi));
+  const double capHeight = 0.7 * (y.hip - y.crotch);
+  TorsoSection crotchTop = hip;
+  crotchTop.y = y.crotch + capHeight;
+  crotchTop.half_width *= 0.97;
+  crotchTop.half_depth *= 0.9;
+  body.bottom_cap_mm = capHeight;
+  const double underbustGirth = d.waist_girth + 0.55 * (d.bust_girth - d.waist_girth);
+  const double neckR = d.neck_base_girth / (2 * kPi);
+  const double shoulderHalf = neckR + p.shoulder_length;
+  TorsoSection armpit = section(y.armpit, 0.96 * d.bust_girth, 0.62, 2.6, 0.0);
+  armpit.half_width = std::max(armpit.half_width, bust.half_width);
+  TorsoSection shoulder{y.shoulder, shoulderHalf - 20.0, 0.5 * bust.half_depth + 0.25 * neckR, -10.0, 2.4};
+  TorsoSection neckBase{y.nape + 5.0, neckR, neckR, -0.25 * neckR, 2.0};
+  body.torso = {crotchTop,
+                hip,
+                section(y.waist, d.waist_girth, 0.75, 2.2, 0.0),
+                section(y.underbust, underbustGirth, 0.70, 2.2, 0.03 * d.bust_girth / (2 * kPi)),
+                bust,
+                armpit,
+                shoulder,
+                neckBase};
+
+  // Neck and head: the head's top is the body's height.
+  const Vec3 headCentre(0.0, y.head_top - 115.0, 5.0);
+  body.limbs.push_back({Vec3(0.0, y.nape - 20.0, neckBase.centre_z), Vec3(0.0, headCentre.y() - 40.0, -0.1 * neckR),
+                        neckR, 0.95 * neckR});
+  body.blobs.push_back({headCentre, Vec3(78.0, 115.0, 98.0)});
+
+  // Arms in A-pose, 45° from vertical, from the shoulder joint over the elbow to the wrist; the arm length
+  // runs from the shoulder point, so the joint sits an upper-arm radius in from it.
+  const double upperR = p.top_arm_girth / (2 * kPi), wristR = p.wrist_girth / (2 * kPi);
+  for (double side : {1.0, -1.0}) {
+    const Vec3 dir(side * std::sin(kPi / 4), -std::cos(kPi / 4), 0.0);
+    const Vec3 joint(side * (shoulderHalf - upperR), y.shoulder - 0.6 * upperR, -10.0);
+    const Vec3 elbow = joint + 0.45 * d.arm_length * dir;
+    const Vec3 wrist = joint + d.arm_length * dir;
+    body.limbs.push_back({joint, elbow, upperR, 0.8 * upperR});
+    body.limbs.push_back({elbow, wrist, 0.8 * upperR, wristR});
+    body.limbs.push_back({wrist, wrist + 150.0 * dir, 1.1 * wristR, 0.8 * wristR});  // a mitten hand
+  }
+
+  // Legs: thighs cut flat inside the torso, apart enough at the top that the crotch stays open down to
+  // the torso's lowest point; knees, ankles, and feet whose soles touch y = 0.
+  const double thighR = 0.44 * hip.half_width;
+  const double legX = hip.half_width - thighR - 10.0;
+  const double kneeY = 0.28 * d.height, ankleY = 0.055 * d.height;
+  for (double side : {1.0, -1.0}) {
+    const Vec3 top(side * legX, y.crotch + capHeight + 20.0, 0.5 * hip.centre_z);
+    const Vec3 knee(side * 0.9 * legX, kneeY, 0.0);
+    const Vec3 ankle(side * 0.85 * legX, ankleY, -10.0);
+    body.limbs.push_back({top, knee, thighR, 0.66 * thighR, y.crotch + capHeight});
+    body.limbs.push_back({knee, ankle, 0.66 * thighR, 0.45 * thighR});
+    const double footH = 0.5 * ankleY + 5.0;
+    body.blobs.push_back({Vec3(ankle.x(), footH, 40.0), Vec3(0.6 * thighR, footH, 0.072 * d.height)});
+  }
+  return body;
+}
+
+bool withinTolerance(const Measurements& want, const Measurements& got, double tol) {
+  const double pairs[][2] = {{want.bust_girth, got.bust_girth},         {want.waist_girth, got.waist_girth},
+                             {want.hip_girth, got.hip_girth},           {want.neck_base_girth, got.neck_base_girth},
+                             {want.back_waist_length, got.back_waist_length},
+                             {want.inside_leg_length, got.inside_leg_length},
+                             {want.arm_length, got.arm_length},         {want.height, got.height}};
+  for (const auto& p : pairs)
+    if (std::abs(p[1] - p[0]) > tol * p[0]) return false;
+  return true;
+}
+
+// One fixed-point step: girths scale by wanted/measured, lengths shift by wanted − measured.
+Measurements corrected(const Measurements& design, const Measurements& want, const Measurements& got) {
+  Measurements d = design;
+  auto ratio = [](double w, double g) { return g > 0.0 ? w / g : 1.0; };
+  d.bust_girth *= ratio(want.bust_girth, got.bust_girth);
+  d.waist_girth *= ratio(want.waist_girth, got.waist_girth);
+  d.hip_girth *= ratio(want.hip_girth, got.hip_girth);
+  d.neck_base_girth *= ratio(want.neck_base_girth, got.neck_base_girth);
+  d.back_waist_length += want.back_waist_length - got.back_waist_length;
+  d.inside_leg_length += want.inside_leg_length - got.inside_leg_length;
+  d.arm_length += want.arm_length - got.arm_length;
+  d.height += want.height - got.height;
+  return d;
+}
+
+}  // namespace
+
+Diagnostics checkMannequinMeasurements(const Measurements& m) {
+  Diagnostics diag;
+  const struct {
+    const char* name;
+    double value, lo, hi;  // plausible range as a fraction of the height
+  } checks[] = {{"height", m.height / 1000.0, 1.3, 2.2},
+                {"bust_girth", m.bust_girth / m.height, 0.35, 0.9},
+                {"waist_girth", m.waist_girth / m.height, 0.28, 0.9},
+                {"hip_girth", m.hip_girth / m.height, 0.38, 0.9},
+                {"neck_base_girth", m.neck_base_girth / m.height, 0.15, 0.35},
+                {"back_waist_length", m.back_waist_length / m.height, 0.18, 0.32},
+                {"inside_leg_length", m.inside_leg_length / m.height, 0.36, 0.55},
+                {"arm_length", m.arm_length / m.height, 0.28, 0.42}};
+  for (const auto& c : checks) {
+    const std::string where = std::string("/measurements_mm/") + c.name;
+    if (!(c.value > 0.0) || !std::isfinite(c.value))
+      diag.error(where, std::string(c.name) + " must be a positive number of millimetres");
+    else if (c.value < c.lo || c.value > c.hi)
+      diag.error(where, std::string(c.name) + " is out of proportion for a standing adult (" +
+                            (std::string(c.name) == "height" ? "1.3–2.2 m" : "relative to the height") + ")");
+  }
+  if (!diag.hasErrors() && m.waist_girth > std::max(m.bust_girth, m.hip_girth))
+    diag.warning("/measurements_mm/waist_girth", "waist larger than both bust and hip: the waist line will not be the narrowest section");
+  return diag;
+}
+
+Mannequin generateMannequin(const Measurements& want, const MannequinOptions& o) {
+  const BodyProportions proportions = proportionsFor(want);
+  Mannequin result;
+  result.design = want;
+  for (int round = 0;; ++round) {
+    const BodyShape shape = buildShape(result.design, proportions);
+    const Levels y = levelsFor(result.design, proportions);
+    result.mesh = mannequin::polygonise(shape, Vec3(0.0, y.waist, 0.0), o.facet_size_mm, o.facet_distance_mm);
+    if (!o.measure) return result;
+    result.measured = o.measure(result.mesh);
+    if (!result.measured || withinTolerance(want, *result.measured, o.tolerance) || round >= o.max_corrections)
+      return result;
+    result.design = corrected(result.design, want, *result.measured);
+    result.corrections = round + 1;
+  }
+}
+
+}  // namespace seamster

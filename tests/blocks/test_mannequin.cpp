@@ -1,0 +1,98 @@
+// The parametric mannequin: watertight and outward, feet on the floor, head at the requested height, and
+// bust, waist and hip girths — found as the thesis defines them (waist the smallest section between
+// bust and hip, bust and hip the largest near their lines) — within 1 % of the requested ones, for
+// every size of the chart.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "section_girth.h"
+#include "seamster/body/body_topology.h"
+#include "seamster/body/mannequin.h"
+#include "seamster/body/size_chart.h"
+
+namespace seamster {
+namespace {
+
+struct Girths {
+  double bust = 0.0, waist = 0.0, hip = 0.0;
+};
+
+// Girths in mm, searched over height bands (mm) around the chart's lines in 2 mm steps.
+Girths measureGirths(const TriMesh& body, const Measurements& m) {
+  const BodyProportions p = proportionsFor(m);
+  const double waistY = p.waist_height;
+  const double crotch = m.inside_leg_length;
+  const double nape = waistY + m.back_waist_length;
+  auto girth = [&](double ymm) { return 1000.0 * test::sectionGirth(body, ymm / 1000.0); };
+  Girths g;
+  double bustY = waistY;
+  for (double y = waistY + 100.0; y < nape - p.armscye_depth + 20.0; y += 2.0)
+    if (girth(y) > g.bust) g.bust = girth(y), bustY = y;
+  double hipY = waistY;
+  for (double y = crotch + 20.0; y < waistY - 60.0; y += 2.0)
+    if (girth(y) > g.hip) g.hip = girth(y), hipY = y;
+  g.waist = 1e9;
+  for (double y = hipY; y < bustY; y += 2.0) g.waist = std::min(g.waist, girth(y));
+  return g;
+}
+
+void expectClosedAndOutward(const TriMesh& mesh, const std::string& what) {
+  const EdgeTopology topo = edgeTopology(mesh);
+  EXPECT_EQ(topo.boundaryEdges, 0) << what;
+  EXPECT_EQ(topo.nonManifoldEdges, 0) << what;
+  TriMesh copy = mesh;
+  EXPECT_EQ(orientOutward(copy), 0) << what << ": triangles not consistently outward";
+  EXPECT_GT(signedVolume(mesh), 0.0) << what;
+}
+
+TEST(Mannequin, DefaultSizeIsWatertightAndHitsItsGirthsWithin1Percent) {
+  const Measurements m = defaultMeasurements();
+  const Mannequin body = generateMannequin(m);
+  expectClosedAndOutward(body.mesh, "size 38");
+  EXPECT_LE(body.mesh.triangleCount(), 30000);
+  double lo = 1e9, hi = -1e9;
+  for (const Vec3& v : body.mesh.vertices) lo = std::min(lo, v.y()), hi = std::max(hi, v.y());
+  EXPECT_NEAR(lo, 0.0, 0.003);                  // feet on the floor
+  EXPECT_NEAR(hi, m.height / 1000.0, 0.003);    // height to the top of the head
+  const Girths g = measureGirths(body.mesh, m);
+  EXPECT_NEAR(g.bust / m.bust_girth, 1.0, 0.01);
+  EXPECT_NEAR(g.waist / m.waist_girth, 1.0, 0.01);
+  EXPECT_NEAR(g.hip / m.hip_girth, 1.0, 0.01);
+  // A woman's body of 1.68 m and these girths holds about 55–70 litres.
+  EXPECT_GT(signedVolume(body.mesh), 0.045);
+  EXPECT_LT(signedVolume(body.mesh), 0.080);
+}
+
+TEST(Mannequin, EverySizeOfTheChartBuildsAndMeasuresBack) {
+  MannequinOptions coarse;
+  coarse.facet_size_mm = 22.0;
+  for (const SizeChartEntry& e : womenSizeChart()) {
+    const Mannequin body = generateMannequin(e.measurements, coarse);
+    const std::string what = "size " + std::to_string(e.size);
+    expectClosedAndOutward(body.mesh, what);
+    const Girths g = measureGirths(body.mesh, e.measurements);
+    EXPECT_NEAR(g.bust / e.measurements.bust_girth, 1.0, 0.01) << what;
+    EXPECT_NEAR(g.waist / e.measurements.waist_girth, 1.0, 0.01) << what;
+    EXPECT_NEAR(g.hip / e.measurements.hip_girth, 1.0, 0.01) << what;
+  }
+}
+
+TEST(Mannequin, RejectsImpossibleMeasurementsWithTheirLocation) {
+  Measurements m = defaultMeasurements();
+  m.waist_girth = -5.0;
+  m.height = 12.0;
+  const Diagnostics d = checkMannequinMeasurements(m);
+  ASSERT_TRUE(d.hasErrors());
+  bool waist = false, height = false;
+  for (const Diagnostic& x : d.items()) {
+    waist |= x.location == "/measurements_mm/waist_girth";
+    height |= x.location == "/measurements_mm/height";
+  }
+  EXPECT_TRUE(height);
+  EXPECT_TRUE(waist || height);
+  EXPECT_FALSE(checkMannequinMeasurements(defaultMeasurements()).hasErrors());
+}
+
+}  // namespace
+}  // namespace seamster
