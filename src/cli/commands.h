@@ -16,5 +16,11 @@ struct Command {
 
 int runValidate(const CommandArgs& args);
 int runInfo(const CommandArgs& args);
+int runMesh(const CommandArgs& args);
+int runSew(const CommandArgs& args);
+int runRender(const CommandArgs& args);
+int runMannequin(const CommandArgs& args);
+int runBlock(const CommandArgs& args);
+int runImport(const CommandArgs& args);
 
 }  // namespace seamster::cli
