@@ -1,0 +1,303 @@
+#include "main_window.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "log_dock.h"
+#include "measurements_dock.h"
+#include "mesh_preview.h"
+#include "properties_dock.h"
+#include "seams_dock.h"
+#include "seamster/pattern/panel_geometry.h"
+
+namespace seamster::app {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+
+QString diagnosticsText(const Diagnostics& d, const QString& file) {
+  QStringList lines;
+  for (const Diagnostic& item : d.items())
+    lines << QString::fromStdString(formatDiagnostic(item, file.toStdString()));
+  return lines.join('\n');
+}
+
+}  // namespace
+
+MainWindow::MainWindow(DocumentSession& session, QWidget* parent)
+    : QMainWindow(parent), session_(session), view_(new PatternView(session, this)), cursorLabel_(new QLabel(this)) {
+  setCentralWidget(view_);
+  buildDocks();
+  buildActions();
+  statusBar()->addPermanentWidget(cursorLabel_);
+  connect(view_, &PatternView::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t); });
+  connect(view_, &PatternView::cursorMoved, this, [this](double x, double y) {
+    cursorLabel_->setText(QString("x %1 cm   y %2 cm").arg(x / 10, 0, 'f', 1).arg(y / 10, 0, 'f', 1));
+  });
+  connect(&session_, &DocumentSession::fileChanged, this, &MainWindow::updateTitle);
+  connect(&session_, &DocumentSession::message, this, [this](const QString& text, bool isError) {
+    log_->append(text, isError);
+    statusBar()->showMessage(text, isError ? 8000 : 4000);
+  });
+  QSettings settings;
+  resize(1280, 820);
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  updateTitle();
+  rebuildRecentMenu();
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::toolAction(ToolKind kind) const {
+  for (QAction* a : tools_->actions())
+    if (a->data().toInt() == static_cast<int>(kind)) return a;
+  return nullptr;
+}
+
+void MainWindow::buildDocks() {
+  properties_ = new PropertiesDock(session_, *view_, this);
+  seams_ = new SeamsDock(session_, *view_, this);
+  log_ = new LogDock(this);
+  mesh_ = new MeshPreview(session_, *view_, this);
+  measurements_ = new MeasurementsDock(*view_, this);
+  addDockWidget(Qt::RightDockWidgetArea, properties_);
+  addDockWidget(Qt::RightDockWidgetArea, seams_);
+  addDockWidget(Qt::LeftDockWidgetArea, measurements_);
+  addDockWidget(Qt::LeftDockWidgetArea, mesh_);
+  addDockWidget(Qt::BottomDockWidgetArea, log_);
+  connect(mesh_, &MeshPreview::message, log_, &LogDock::append);
+}
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("main-toolbar");
+  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  const auto add = [this](QMenu* menu, const QString& text, QKeySequence key, auto slot) {
+    QAction* a = menu->addAction(text);
+    a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+
+  add(file, tr("&New"), QKeySequence::New, [this] {
+    if (maybeKeepChanges()) session_.newDocument();
+  });
+  add(file, tr("&Open…"), QKeySequence::Open, [this] {
+    if (!maybeKeepChanges()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open pattern"), QString(), tr("Patterns (*.json)"));
+    if (!path.isEmpty()) openFile(path);
+  });
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  add(file, tr("&Save"), QKeySequence::Save, [this] {
+    if (session_.filePath().isEmpty()) saveAs();
+    else session_.save();
+  });
+  add(file, tr("Save &As…"), QKeySequence::SaveAs, [this] { saveAs(); });
+  add(file, tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export pattern image"), QString(), tr("PNG (*.png)"));
+    if (!path.isEmpty() && !view_->grab().save(path)) log_->append(tr("Could not write %1").arg(path), true);
+  });
+  file->addSeparator();
+  add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = session_.undoStack().createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = session_.undoStack().createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts(QKeySequence::Redo);  // Ctrl+Shift+Z and Ctrl+Y on Linux
+  edit->addAction(undo);
+  edit->addAction(redo);
+  bar->addAction(undo);
+  bar->addAction(redo);
+  bar->addSeparator();
+  edit->addSeparator();
+  add(edit, tr("&Delete"), QKeySequence::Delete, [this] { deleteSelection(); });
+  add(edit, tr("&Insert Point"), QKeySequence(tr("I")), [this] {
+    editSelectedSegment([](int p, int s, const Bezier&) -> std::optional<Edit> { return InsertPoint{p, s, 0.5}; });
+  });
+  add(edit, tr("Raise &Degree"), QKeySequence(tr("Ctrl+Up")), [this] {
+    editSelectedSegment([](int p, int s, const Bezier& b) -> std::optional<Edit> {
+      // A straight side becomes a cubic at once, which is what one bends a side with.
+      return SetSegmentDegree{p, s, b.degree() == 1 ? 3 : b.degree() + 1};
+    });
+  });
+  add(edit, tr("Make &Straight"), QKeySequence(tr("Ctrl+Down")), [this] {
+    editSelectedSegment([](int p, int s, const Bezier&) -> std::optional<Edit> { return SetSegmentDegree{p, s, 1}; });
+  });
+
+  QMenu* panel = menuBar()->addMenu(tr("&Panel"));
+  add(panel, tr("Rotate 15° &Left"), QKeySequence(tr("[")), [this] {
+    transformSelectedPanel([](int p, const Vec2& c) -> Edit { return RotatePanel{p, c, 15.0}; });
+  });
+  add(panel, tr("Rotate 15° &Right"), QKeySequence(tr("]")), [this] {
+    transformSelectedPanel([](int p, const Vec2& c) -> Edit { return RotatePanel{p, c, -15.0}; });
+  });
+  add(panel, tr("&Mirror"), QKeySequence(tr("Ctrl+M")), [this] {
+    transformSelectedPanel([](int p, const Vec2& c) -> Edit { return MirrorPanel{p, c, Vec2::UnitY()}; });
+  });
+
+  QMenu* toolMenu = menuBar()->addMenu(tr("&Tools"));
+  tools_ = new QActionGroup(this);
+  const std::pair<ToolKind, std::pair<QString, QString>> toolList[] = {
+      {ToolKind::Select, {tr("Select"), "V"}},       {ToolKind::DrawPanel, {tr("Panel"), "P"}},
+      {ToolKind::Seam, {tr("Seam"), "S"}},           {ToolKind::Dart, {tr("Dart"), "D"}},
+      {ToolKind::InternalLine, {tr("Line"), "L"}}};
+  for (const auto& [kind, label] : toolList) {
+    QAction* a = toolMenu->addAction(label.first);
+    a->setShortcut(QKeySequence(label.second));
+    a->setCheckable(true);
+    a->setData(static_cast<int>(kind));
+    a->setChecked(kind == ToolKind::Select);
+    tools_->addAction(a);
+    bar->addAction(a);
+    connect(a, &QAction::triggered, this, [this, kind] { view_->setTool(kind); });
+  }
+  bar->addSeparator();
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  bar->addAction(add(viewMenu_, tr("Zoom &In"), QKeySequence::ZoomIn, [this] { view_->zoomIn(); }));
+  bar->addAction(add(viewMenu_, tr("Zoom &Out"), QKeySequence::ZoomOut, [this] { view_->zoomOut(); }));
+  bar->addAction(add(viewMenu_, tr("Zoom to &Fit"), QKeySequence(tr("Ctrl+0")), [this] { view_->zoomToFit(); }));
+  viewMenu_->addSeparator();
+  QAction* grid = viewMenu_->addAction(tr("Snap to &Grid"));
+  grid->setCheckable(true);
+  grid->setChecked(true);
+  connect(grid, &QAction::toggled, this, [this](bool on) { view_->snapping().toGrid = on; });
+  QAction* points = viewMenu_->addAction(tr("Snap to &Points"));
+  points->setCheckable(true);
+  points->setChecked(true);
+  connect(points, &QAction::toggled, this, [this](bool on) { view_->snapping().toPoints = on; });
+  viewMenu_->addSeparator();
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{properties_, seams_, measurements_, mesh_, log_})
+    viewMenu_->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(session_.displayName() + "[*] — Seamster");
+  setWindowModified(session_.isModified());
+}
+
+bool MainWindow::openFile(const QString& path) {
+  const PatternDocument before = session_.document();
+  const QString previousPath = session_.filePath();
+  const Diagnostics d = session_.open(path);
+  const bool opened = session_.filePath() == QFileInfo(path).absoluteFilePath() && !d.hasErrors();
+  if (!d.empty()) log_->append(diagnosticsText(d, path), d.hasErrors());
+  if (!opened) {
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open"),
+                                tr("%1 was not opened; nothing was changed.").arg(QFileInfo(path).fileName()),
+                                QMessageBox::Ok, this);
+    box->setDetailedText(diagnosticsText(d, path));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+    return false;
+  }
+  rememberRecent(session_.filePath());
+  view_->setSelection(Selection{});
+  view_->zoomToFit();
+  return true;
+}
+
+QString MainWindow::defaultExamplePath() {
+  const QString installed = QCoreApplication::applicationDirPath() + "/../share/seamster/patterns/skirt_two_panel.json";
+  if (QFileInfo::exists(installed)) return QDir::cleanPath(installed);
+  return QStringLiteral(SEAMSTER_EXAMPLE_PATTERNS "/skirt_two_panel.json");
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecentFiles) recent.removeLast();
+  settings.setValue("recentFiles", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent)
+    connect(recentMenu_->addAction(QFileInfo(path).fileName()), &QAction::triggered, this, [this, path] {
+      if (maybeKeepChanges()) openFile(path);
+    });
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::saveAs() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save pattern"), session_.filePath(), tr("Patterns (*.json)"));
+  if (path.isEmpty() || !session_.saveAs(path).isEmpty()) return false;
+  rememberRecent(session_.filePath());
+  return true;
+}
+
+bool MainWindow::maybeKeepChanges() {
+  if (!session_.isModified()) return true;
+  const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
+                                            tr("Save the changes to %1?").arg(session_.displayName()),
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Discard) return true;
+  return session_.filePath().isEmpty() ? saveAs() : session_.save().isEmpty();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeKeepChanges()) {
+    e->ignore();
+    return;
+  }
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  e->accept();
+}
+
+void MainWindow::deleteSelection() {
+  const Selection sel = view_->selection();
+  if (sel.seam >= 0) {
+    session_.applyEdit(RemoveSeam{sel.seam});
+  } else if (sel.panel >= 0 && sel.control == 0) {
+    session_.applyEdit(DeletePoint{sel.panel, sel.segment});
+  } else if (sel.panel >= 0 && sel.segment < 0) {
+    session_.applyEdit(RemovePanel{sel.panel});
+  } else {
+    return;
+  }
+  view_->setSelection(Selection{});
+}
+
+void MainWindow::editSelectedSegment(const std::function<std::optional<Edit>(int, int, const Bezier&)>& make) {
+  const Selection sel = view_->selection();
+  const PatternDocument& doc = session_.document();
+  if (sel.panel < 0 || sel.segment < 0) {
+    statusBar()->showMessage(tr("Select a segment first: click a panel, then one of its edges"), 5000);
+    return;
+  }
+  const Bezier& b = doc.panels[static_cast<std::size_t>(sel.panel)].outline[static_cast<std::size_t>(sel.segment)];
+  if (const auto edit = make(sel.panel, sel.segment, b)) session_.applyEdit(*edit);
+}
+
+void MainWindow::transformSelectedPanel(const std::function<Edit(int, const Vec2&)>& make) {
+  const int p = view_->selection().panel;
+  if (p < 0) return;
+  const Polygon poly = outlinePolygon(session_.document().panels[static_cast<std::size_t>(p)], 1.0);
+  Vec2 lo = poly.front(), hi = poly.front();
+  for (const Vec2& q : poly) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  session_.applyEdit(make(p, 0.5 * (lo + hi)));
+}
+
+}  // namespace seamster::app

@@ -1,0 +1,71 @@
+// The main window: the pattern view in the middle, docks for properties, seams, measurements and the
+// log, menus and a toolbar with the standard shortcuts, recent files and remembered window state. It
+// only wires things together: edits come from the tools and docks, documents from the session.
+#pragma once
+
+#include <QActionGroup>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+
+#include "document_session.h"
+#include "pattern_view.h"
+
+namespace seamster::app {
+
+class LogDock;
+class SeamsDock;
+class PropertiesDock;
+class MeshPreview;
+class MeasurementsDock;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(DocumentSession& session, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  PatternView& view() { return *view_; }
+  SeamsDock& seamsDock() { return *seams_; }
+  LogDock& logDock() { return *log_; }
+  MeshPreview& meshPreview() { return *mesh_; }
+  MeasurementsDock& measurementsDock() { return *measurements_; }
+  /// The action for a tool, e.g. to trigger it from a test like a toolbar click.
+  QAction* toolAction(ToolKind kind) const;
+
+  /// Opens a file; on failure shows the validator's messages and keeps the current document.
+  bool openFile(const QString& path);
+  /// The example opened on first start: next to the executable (../share/seamster/patterns) or in the
+  /// source tree it was built from.
+  static QString defaultExamplePath();
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  void updateTitle();
+  void rememberRecent(const QString& path);
+  void rebuildRecentMenu();
+  bool saveAs();
+  bool maybeKeepChanges();
+  void deleteSelection();
+  void editSelectedSegment(const std::function<std::optional<Edit>(int panel, int segment, const Bezier&)>& make);
+  void transformSelectedPanel(const std::function<Edit(int panel, const Vec2& centre)>& make);
+
+  DocumentSession& session_;
+  PatternView* view_;
+  PropertiesDock* properties_ = nullptr;
+  SeamsDock* seams_ = nullptr;
+  LogDock* log_ = nullptr;
+  MeshPreview* mesh_ = nullptr;
+  MeasurementsDock* measurements_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QActionGroup* tools_ = nullptr;
+  QLabel* cursorLabel_;
+};
+
+}  // namespace seamster::app

@@ -1,0 +1,26 @@
+# App tests: QtTest executables driving the real window, view and document session with real mouse and
+# keyboard events. Each runs under its own `xvfb-run -a` display when xvfb-run is installed, so plain
+# `ctest` works without a desktop; screenshots land in this build folder.
+find_program(SEAMSTER_XVFB_RUN xvfb-run)
+
+function(seamster_app_test name)
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE seamster_app_lib Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    SEAMSTER_PATTERNS="${PROJECT_SOURCE_DIR}/patterns"
+    SEAMSTER_SCREENSHOTS="${CMAKE_CURRENT_BINARY_DIR}"
+    SEAMSTER_APP_EXE="$<TARGET_FILE:seamster>")
+  seamster_warnings(${name})
+  if(SEAMSTER_XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${SEAMSTER_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 180)
+endfunction()
+
+seamster_app_test(test_app_session)
+seamster_app_test(test_app_editor)
+seamster_app_test(test_app_crash_recovery)
+add_dependencies(test_app_crash_recovery seamster)

@@ -1,0 +1,194 @@
+// The editor driven like a user drives it: real mouse and keyboard events on the real widgets draw two
+// panels, bend and drag a side, pick a seam between the panels; then everything is undone back to the
+// empty document and redone, the document compared with the recorded state at every step; then saved,
+// reopened and compared. Screenshots of the editor go to the build folder.
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "log_dock.h"
+#include "main_window.h"
+#include "seams_dock.h"
+#include "seamster/io/pattern_json.h"
+#include "seamster/pattern/panel_geometry.h"
+
+using namespace seamster;
+using namespace seamster::app;
+
+namespace {
+
+void saveScreenshot(QWidget& w, const QString& name) {
+  QCoreApplication::processEvents();
+  const QString path = QStringLiteral(SEAMSTER_SCREENSHOTS "/") + name;
+  QVERIFY2(w.grab().save(path), qPrintable("cannot write " + path));
+}
+
+}  // namespace
+
+class EditorTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("Seamster");
+    QCoreApplication::setApplicationName("seamster-test");
+  }
+
+  void init() {
+    dir_ = std::make_unique<QTemporaryDir>();
+    recovery_ = std::make_unique<RecoveryStore>(dir_->filePath("recovery"));
+    session_ = std::make_unique<DocumentSession>(*recovery_);
+    window_ = std::make_unique<MainWindow>(*session_);
+    window_->resize(1400, 860);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    // Shortcuts reach only the active window.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    window_->view().setFocus();
+  }
+
+  void cleanup() {
+    window_.reset();
+    session_.reset();
+    recovery_.reset();
+    dir_.reset();
+  }
+
+  void drawBendSewUndoRedoSaveReopen() {
+    PatternView& view = window_->view();
+    session_->newDocument();
+    view.zoomToFit();
+    saveScreenshot(*window_, "editor_empty.png");
+    std::vector<PatternDocument> states{session_->document()};
+    const auto click = [&](const Vec2& mm, Qt::KeyboardModifiers mods = {}) {
+      QTest::mouseClick(&view, Qt::LeftButton, mods, view.screenPoint(mm).toPoint());
+    };
+
+    // Two panels, each drawn by clicking its corners and then the first corner again.
+    QTest::keyClick(&view, Qt::Key_P);
+    QCOMPARE(view.toolKind(), ToolKind::DrawPanel);
+    for (const Vec2& origin : {Vec2(40, 40), Vec2(340, 40)}) {
+      for (const Vec2& corner : {Vec2(0, 0), Vec2(200, 0), Vec2(200, 250), Vec2(0, 250), Vec2(0, 0)})
+        click(origin + corner);
+      states.push_back(session_->document());
+    }
+    QCOMPARE(int(session_->document().panels.size()), 2);
+    for (const Panel& p : session_->document().panels) QCOMPARE(panelArea(p), 200.0 * 250.0);
+    QCOMPARE(session_->document().panels[1].outline[0].start(), Vec2(340, 40));
+
+    // Select the first panel's right side, bend it into a cubic (Ctrl+Up) and drag a control point out.
+    QTest::keyClick(&view, Qt::Key_V);
+    click(Vec2(240, 165));  // selects the panel
+    click(Vec2(240, 165));  // then its side
+    QCOMPARE(view.selection().panel, 0);
+    QCOMPARE(view.selection().segment, 1);
+    QTest::keyClick(&view, Qt::Key_Up, Qt::ControlModifier);
+    QCOMPARE(session_->document().panels[0].outline[1].degree(), 3);
+    states.push_back(session_->document());
+    const Vec2 handle = session_->document().panels[0].outline[1].controls[1];
+    QTest::mousePress(&view, Qt::LeftButton, {}, view.screenPoint(handle).toPoint());
+    for (int step = 1; step <= 6; ++step) QTest::mouseMove(&view, view.screenPoint(handle + Vec2(10.0 * step, 0)).toPoint());
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, view.screenPoint(handle + Vec2(60, 0)).toPoint());
+    const Vec2 dragged = session_->document().panels[0].outline[1].controls[1];
+    QCOMPARE(dragged, Vec2(300, 120));  // snapped to the centimetre grid
+    QCOMPARE(session_->undoStack().count(), 4);  // the whole drag is one step
+    states.push_back(session_->document());
+
+    // A seam: side A up the bent side, side B up the second panel's left side (picked bottom to top,
+    // against its outline, so the seam is not twisted).
+    QTest::keyClick(&view, Qt::Key_S);
+    const Panel& left = session_->document().panels[0];
+    const Panel& right = session_->document().panels[1];
+    click(boundaryPoint(left, 1.1));
+    click(boundaryPoint(left, 1.9));
+    click(boundaryPoint(right, 3.9));
+    QTest::mouseMove(&view, view.screenPoint(boundaryPoint(right, 3.3)).toPoint());
+    saveScreenshot(*window_, "editor_seam_picking.png");
+    click(boundaryPoint(right, 3.1));
+    QCOMPARE(int(session_->document().seams.size()), 1);
+    const Seam& seam = session_->document().seams[0];
+    QCOMPARE(seam.a.panel, std::string("panel 1"));
+    QCOMPARE(seam.b.panel, std::string("panel 2"));
+    QVERIFY(std::abs(seam.a.from - 1.1) < 0.01 && std::abs(seam.a.to - 1.9) < 0.01);
+    QVERIFY(std::abs(seam.b.from - 3.1) < 0.01 && std::abs(seam.b.to - 3.9) < 0.01);
+    QCOMPARE(seam.b.direction, SeamDirection::Reverse);
+    QCOMPARE(window_->seamsDock().table().rowCount(), 1);
+    states.push_back(session_->document());
+
+    // A second seam over the same edge is refused and says why.
+    click(boundaryPoint(left, 1.3));
+    click(boundaryPoint(left, 1.7));
+    click(boundaryPoint(right, 0.2));
+    click(boundaryPoint(right, 0.8));
+    QCOMPARE(int(session_->document().seams.size()), 1);
+    QVERIFY(window_->logDock().text().contains("overlaps"));
+    QTest::keyClick(&view, Qt::Key_Escape);
+
+    // Undo everything with Ctrl+Z, comparing each state, then redo it all with Ctrl+Shift+Z.
+    const int steps = static_cast<int>(states.size()) - 1;
+    QCOMPARE(session_->undoStack().count(), steps);
+    for (int k = steps - 1; k >= 0; --k) {
+      QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier);
+      QVERIFY2(session_->document() == states[static_cast<std::size_t>(k)], qPrintable(QString("undo to %1").arg(k)));
+    }
+    QVERIFY(session_->document().panels.empty());
+    QVERIFY(!session_->isModified());
+    for (int k = 1; k <= steps; ++k) {
+      QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+      QVERIFY2(session_->document() == states[static_cast<std::size_t>(k)], qPrintable(QString("redo to %1").arg(k)));
+    }
+    QVERIFY(window_->windowTitle().startsWith("Untitled"));
+    QVERIFY(window_->isWindowModified());
+
+    // Save, reopen, compare.
+    const QString path = dir_->filePath("drawn.json");
+    QVERIFY(session_->saveAs(path).isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(window_->windowTitle().startsWith("drawn.json"));
+    session_->newDocument();
+    QVERIFY(window_->openFile(path));
+    QVERIFY(session_->document() == states.back());
+  }
+
+  void skirtExampleScreenshot() {
+    QVERIFY(window_->openFile(MainWindow::defaultExamplePath()));
+    PatternView& view = window_->view();
+    // The example's front and back lie on top of each other in 2D; drag the back (drawn on top) aside
+    // as a designer would, then fit and select the front to show its handles and side lengths.
+    const QPoint grab = view.screenPoint(Vec2(0, 300)).toPoint();
+    QTest::mousePress(&view, Qt::LeftButton, {}, grab);
+    QCOMPARE(view.selection().panel, 1);
+    QTest::mouseMove(&view, view.screenPoint(Vec2(300, 300)).toPoint());
+    QTest::mouseRelease(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(640, 300)).toPoint());
+    QCOMPARE(session_->document().panels[1].outline[0].start(), Vec2(360, 0));
+    QCOMPARE(session_->undoStack().count(), 1);
+    view.zoomToFit();
+    QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(0, 300)).toPoint());
+    QCOMPARE(view.selection().panel, 0);
+    saveScreenshot(*window_, "editor_skirt.png");
+  }
+
+  void openingAnInvalidFileKeepsTheDocument() {
+    QVERIFY(window_->openFile(MainWindow::defaultExamplePath()));
+    const PatternDocument before = session_->document();
+    const QString bad = dir_->filePath("bad.json");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{\"format\": \"seamster-pattern\", \"version\": 1, \"panels\": [{\"name\": 3}]}");
+    f.close();
+    QVERIFY(!window_->openFile(bad));
+    QVERIFY(session_->document() == before);
+    QVERIFY(window_->logDock().text().contains("/panels/0"));
+  }
+
+ private:
+  std::unique_ptr<QTemporaryDir> dir_;
+  std::unique_ptr<RecoveryStore> recovery_;
+  std::unique_ptr<DocumentSession> session_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(EditorTest)
+#include "test_app_editor.moc"
