@@ -109,7 +109,7 @@ GarmentMesh meshPattern(const PatternDocument& doc, const MeshOptions& options, 
   std::vector<std::vector<int>> rangeStarts(static_cast<std::size_t>(panelCount));
   std::vector<int> loopSizes(static_cast<std::size_t>(panelCount));
   TriangulationOptions triOptions{h, options.minAngle_deg, options.relaxIterations};
-  std::vector<bool> fixed;
+  std::vector<bool> onOutline;  // per vertex: an outline vertex (the only ones seams merge)
   for (int p = 0; p < panelCount; ++p) {
     const Panel& panel = doc.panels[static_cast<std::size_t>(p)];
     const std::string where = panelPointer(p);
@@ -160,10 +160,8 @@ GarmentMesh meshPattern(const PatternDocument& doc, const MeshOptions& options, 
     for (std::size_t v = 0; v < planar->points.size(); ++v) {
       mesh.points.push_back(planar->points[v]);
       mesh.panelOf.push_back(p);
-      fixed.push_back(v < samples.positions.size());
+      onOutline.push_back(v < samples.positions.size());
     }
-    for (const std::vector<int>& line : planar->lines)
-      for (int v : line) fixed[static_cast<std::size_t>(info.firstVertex + v)] = true;
     for (const Triangle& t : planar->triangles)
       mesh.triangles.push_back({t[0] + info.firstVertex, t[1] + info.firstVertex, t[2] + info.firstVertex});
     rangeStarts[static_cast<std::size_t>(p)] = samples.rangeStart;
@@ -212,12 +210,11 @@ GarmentMesh meshPattern(const PatternDocument& doc, const MeshOptions& options, 
   }
   std::map<int, std::vector<int>> groups;
   for (int v = 0; v < mesh.vertexCount(); ++v)
-    if (fixed[static_cast<std::size_t>(v)]) groups[merge.find(v)].push_back(v);
+    if (onOutline[static_cast<std::size_t>(v)]) groups[merge.find(v)].push_back(v);
   for (auto& [root, members] : groups)
     if (members.size() >= 3) mesh.junctions.push_back(members);
 
-  if (options.smoothIterations > 0)
-    smoothLaplacian(mesh.points, mesh.triangles, fixed, options.smoothLambda, options.smoothIterations);
+  smoothGarment(mesh, options.smoothLambda, options.smoothIterations);
   return mesh;
 }
 

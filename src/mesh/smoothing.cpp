@@ -80,6 +80,16 @@ void smoothLaplacian(TriMesh& mesh, const std::vector<bool>& fixed, double lambd
   smoothMesh(mesh.vertices, mesh.triangles, fixed, lambda, iterations);
 }
 
+void smoothGarment(GarmentMesh& mesh, double lambda, int iterations) {
+  std::vector<bool> fixed(mesh.points.size(), false);
+  for (const PanelMeshInfo& info : mesh.panels) {
+    for (const BoundaryVertex& b : info.boundary) fixed[static_cast<std::size_t>(b.vertex)] = true;
+    for (const std::vector<int>& line : info.internalLines)
+      for (int v : line) fixed[static_cast<std::size_t>(v)] = true;
+  }
+  smoothMesh(mesh.points, mesh.triangles, fixed, lambda, iterations);
+}
+
 void smoothCurve(std::vector<Vec3>& points, double lambda, int iterations) {
   smoothPolyline(points, lambda, iterations);
 }

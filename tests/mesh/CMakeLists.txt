@@ -2,3 +2,11 @@ seamster_test(NAME test_mesh
   SOURCES test_mesh_pattern.cpp test_shortest_path.cpp test_subdivision.cpp test_quality_smoothing.cpp test_cut_mesh.cpp
   DEPS seamster::mesh seamster::io
   LABELS mesh)
+
+# Export goes through assimp (seamster_assetio); the test reads the files back with assimp itself.
+if(TARGET seamster_assetio)
+  seamster_test(NAME test_garment_export
+    SOURCES test_garment_export.cpp
+    DEPS seamster::mesh seamster::assetio assimp::assimp
+    LABELS mesh io)
+endif()

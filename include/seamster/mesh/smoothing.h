@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "seamster/core/types.h"
+#include "seamster/mesh/garment_mesh.h"
 #include "seamster/mesh/tri_mesh.h"
 
 namespace seamster {
@@ -17,6 +18,9 @@ void smoothLaplacian(std::vector<Vec2>& points, const std::vector<Triangle>& tri
                      const std::vector<bool>& fixed, double lambda, int iterations);
 /// Smooths a 3D mesh in place, with the same quality guard (no fold test: a surface has no orientation).
 void smoothLaplacian(TriMesh& mesh, const std::vector<bool>& fixed, double lambda, int iterations);
+
+/// Smooths a meshed pattern's 2D points with every outline (hence seam) and internal-line vertex fixed.
+void smoothGarment(GarmentMesh& mesh, double lambda, int iterations);
 
 /// Smooths an open polyline in place, end points fixed.
 void smoothCurve(std::vector<Vec3>& points, double lambda, int iterations);
