@@ -104,10 +104,13 @@ TrouserPanel backPanel(const Quarter& q, const TrouserLevels& y, double shaping)
   return p;
 }
 
-Panel placed(const std::string& name, std::vector<Bezier> outline, double y, double z, bool back) {
+// The left and right panels overlap across the crotch extensions when laid flat: the left ones are set
+// 10 mm further out so that no two panels start in the same plane.
+Panel placed(const std::string& name, std::vector<Bezier> outline, double y, double z, bool back, bool left) {
   Placement place;
   if (back) place.rotation_deg = Vec3(0.0, 180.0, 0.0);
-  place.translation_mm = Vec3(0.0, y, back ? -z : z);
+  const double depth = z + (left ? 10.0 : 0.0);
+  place.translation_mm = Vec3(0.0, y, back ? -depth : depth);
   return blocks::makePanel(name, std::move(outline), place, GrainLine{Vec2(0.0, 100.0), Vec2(0.0, 600.0)});
 }
 
@@ -155,10 +158,10 @@ PatternDocument draftTrousersBlock(const Measurements& m, const TrousersBlockOpt
   doc.metadata.description = description;
   doc.metadata.extra["method"] = "Aldrich, Metric Pattern Cutting for Women's Wear: trouser block";
   doc.fabrics.push_back(blocks::toileFabric());
-  doc.panels.push_back(placed("trousers_front_left", f.outline, hemY, z, false));
-  doc.panels.push_back(placed("trousers_back_left", b.outline, hemY, z, true));
-  doc.panels.push_back(placed("trousers_front_right", blocks::mirrored(f.outline), hemY, z, false));
-  doc.panels.push_back(placed("trousers_back_right", blocks::mirrored(b.outline), hemY, z, true));
+  doc.panels.push_back(placed("trousers_front_left", f.outline, hemY, z, false, true));
+  doc.panels.push_back(placed("trousers_back_left", b.outline, hemY, z, true, true));
+  doc.panels.push_back(placed("trousers_front_right", blocks::mirrored(f.outline), hemY, z, false, false));
+  doc.panels.push_back(placed("trousers_back_right", blocks::mirrored(b.outline), hemY, z, true, false));
 
   // In a mirrored panel segment i becomes n − 1 − i, so a range [i, i + k) becomes [n − i − k, n − i).
   const auto mirroredFrom = [](int i, int count, int n) { return static_cast<double>(n - i - count); };

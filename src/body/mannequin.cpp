@@ -53,11 +53,8 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
   // are local extremes of the girth profile (cosine interpolation has zero slope at every key).
   const TorsoSection hip = section(y.hip, d.hip_girth, 0.78, 2.3, -0.08 * d.hip_girth / (2 * kPi));
   const TorsoSection bust = section(y.bust, d.bust_girth, 0.72, 2.2, 0.06 * d.bust_girth / (2 * kPi));
-  const double capHeight = 0.7 * (y.hip - y.crotch);
-  TorsoSection crotchTop = hip;
-  crotchTop.y = y.crotch + capHeight;
-  crotchTop.half_width *= 0.97;
-  crotchTop.half_depth *= 0.9;
+  // Below the hip line the torso rounds off like the lower half of an ellipsoid down to the crotch.
+  const double capHeight = y.hip - y.crotch;
   body.bottom_cap_mm = capHeight;
   const double underbustGirth = d.waist_girth + 0.55 * (d.bust_girth - d.waist_girth);
   const double neckR = d.neck_base_girth / (2 * kPi);
@@ -66,8 +63,7 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
   armpit.half_width = std::max(armpit.half_width, bust.half_width);
   TorsoSection shoulder{y.shoulder, shoulderHalf - 20.0, 0.5 * bust.half_depth + 0.25 * neckR, -10.0, 2.4};
   TorsoSection neckBase{y.nape + 5.0, neckR, neckR, -0.25 * neckR, 2.0};
-  body.torso = {crotchTop,
-                hip,
+  body.torso = {hip,
                 section(y.waist, d.waist_girth, 0.75, 2.2, 0.0),
                 section(y.underbust, underbustGirth, 0.70, 2.2, 0.03 * d.bust_girth / (2 * kPi)),
                 bust,
@@ -94,17 +90,20 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
     body.limbs.push_back({wrist, wrist + 150.0 * dir, 1.1 * wristR, 0.8 * wristR});  // a mitten hand
   }
 
-  // Legs: thighs cut flat inside the torso, apart enough at the top that the crotch stays open down to
-  // the torso's lowest point; knees, ankles, and feet whose soles touch y = 0.
-  const double thighR = 0.44 * hip.half_width;
-  const double legX = hip.half_width - thighR - 10.0;
+  // Legs: thighs cut flat inside the torso, deeper than wide, and apart enough at the top that the
+  // crotch stays open down to the torso's lowest point (their gap exceeds what the blend fills);
+  // knees, ankles, and feet whose soles touch y = 0.
+  const double legBlend = 35.0, thighGap = 26.0;
+  const double thighR = 0.5 * (0.9 * hip.half_width - thighGap);
+  const double legX = 0.5 * thighGap + thighR;
+  const double cutY = y.crotch + 0.6 * capHeight;  // where the rounded torso still contains the thighs
   const double kneeY = 0.28 * d.height, ankleY = 0.055 * d.height;
   for (double side : {1.0, -1.0}) {
-    const Vec3 top(side * legX, y.crotch + capHeight + 20.0, 0.5 * hip.centre_z);
+    const Vec3 top(side * legX, cutY + 20.0, 0.5 * hip.centre_z);
     const Vec3 knee(side * 0.9 * legX, kneeY, 0.0);
     const Vec3 ankle(side * 0.85 * legX, ankleY, -10.0);
-    body.limbs.push_back({top, knee, thighR, 0.66 * thighR, y.crotch + capHeight});
-    body.limbs.push_back({knee, ankle, 0.66 * thighR, 0.45 * thighR});
+    body.limbs.push_back({top, knee, thighR, 0.7 * thighR, cutY, 1.35, legBlend});
+    body.limbs.push_back({knee, ankle, 0.7 * thighR, 0.48 * thighR, 1e9, 1.15, 0.0});
     const double footH = 0.5 * ankleY + 5.0;
     body.blobs.push_back({Vec3(ankle.x(), footH, 40.0), Vec3(0.6 * thighR, footH, 0.072 * d.height)});
   }

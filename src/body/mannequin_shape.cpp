@@ -51,7 +51,9 @@ double torsoValue(const std::vector<TorsoSection>& keys, double cap, const Vec3&
 double limbValue(const Limb& l, const Vec3& p) {
   const Vec3 axis = l.p1 - l.p0;
   const double t = std::clamp((p - l.p0).dot(axis) / axis.squaredNorm(), 0.0, 1.0);
-  const double d = (p - (l.p0 + t * axis)).norm() - (l.r0 + t * (l.r1 - l.r0));
+  Vec3 off = p - (l.p0 + t * axis);
+  off.z() /= l.depth_scale;  // an elliptical section, for limbs along y (the legs)
+  const double d = off.norm() - (l.r0 + t * (l.r1 - l.r0));
   return std::max(d, p.y() - l.cut_above_y);
 }
 
@@ -64,7 +66,7 @@ double ellipsoidValue(const Ellipsoid& e, const Vec3& p) {
 
 double BodyShape::value(const Vec3& p) const {
   double d = torsoValue(torso, bottom_cap_mm, p);
-  for (const Limb& l : limbs) d = smoothMin(d, limbValue(l, p), blend_mm);
+  for (const Limb& l : limbs) d = smoothMin(d, limbValue(l, p), l.blend_mm > 0.0 ? l.blend_mm : blend_mm);
   for (const Ellipsoid& e : blobs) d = smoothMin(d, ellipsoidValue(e, p), blend_mm);
   return d;
 }

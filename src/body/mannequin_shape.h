@@ -26,6 +26,8 @@ struct Limb {
   Vec3 p0, p1;
   double r0 = 0.0, r1 = 0.0;
   double cut_above_y = 1e9;  ///< the limb is cut flat above this height (inside the torso)
+  double depth_scale = 1.0;  ///< sections are ellipses this much deeper (z) than wide: a thigh is
+  double blend_mm = 0.0;     ///< smooth-union radius with the rest; 0 = the shape's default
 };
 
 struct Ellipsoid {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "section_girth.h"
 #include "seamster/body/body_topology.h"
@@ -72,6 +73,10 @@ TEST(Mannequin, EverySizeOfTheChartBuildsAndMeasuresBack) {
     const std::string what = "size " + std::to_string(e.size);
     expectClosedAndOutward(body.mesh, what);
     const Girths g = measureGirths(body.mesh, e.measurements);
+    // The figures docs/mannequin.md quotes.
+    std::printf("size %d: %d triangles, bust %.1f/%.0f waist %.1f/%.0f hip %.1f/%.0f mm\n", e.size,
+                body.mesh.triangleCount(), g.bust, e.measurements.bust_girth, g.waist, e.measurements.waist_girth, g.hip,
+                e.measurements.hip_girth);
     EXPECT_NEAR(g.bust / e.measurements.bust_girth, 1.0, 0.01) << what;
     EXPECT_NEAR(g.waist / e.measurements.waist_girth, 1.0, 0.01) << what;
     EXPECT_NEAR(g.hip / e.measurements.hip_girth, 1.0, 0.01) << what;
