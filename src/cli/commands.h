@@ -17,7 +17,6 @@ struct Command {
 int runValidate(const CommandArgs& args);
 int runInfo(const CommandArgs& args);
 int runMesh(const CommandArgs& args);
-int runMesh(const CommandArgs& args);
 int runSew(const CommandArgs& args);
 int runRender(const CommandArgs& args);
 int runMannequin(const CommandArgs& args);

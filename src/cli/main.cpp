@@ -13,7 +13,6 @@ const Command kCommands[] = {
     {"validate", "check pattern documents and report every problem with its location", runValidate},
     {"info", "summarise a pattern: panels, areas, perimeters, seams and their length mismatch", runInfo},
     {"mesh", "triangulate the panels, pair the seams, report quality; smooth, subdivide, export", runMesh},
-    {"mesh", "triangulate the panels, pair the seams, report quality; smooth, subdivide, export", runMesh},
     {"sew", "sew a pattern into a 3D garment on its body or obstacles; report, series and export", runSew},
     {"render", "render a shaded preview (PNG) of a garment on a body, headless", runRender},
     {"mannequin", "build the parametric A-pose mannequin for a size and write it as OBJ", runMannequin},
