@@ -62,20 +62,25 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
   TorsoSection armpit = section(y.armpit, 0.96 * d.bust_girth, 0.62, 2.6, 0.0);
   armpit.half_width = std::max(armpit.half_width, bust.half_width);
   TorsoSection shoulder{y.shoulder, shoulderHalf - 20.0, 0.5 * bust.half_depth + 0.25 * neckR, -10.0, 2.4};
-  TorsoSection neckBase{y.nape + 5.0, neckR, neckR, -0.25 * neckR, 2.0};
+  // The neck base: a short cylinder of exactly the neck-base girth from the nape up.
+  TorsoSection neckBase{y.nape, neckR, neckR, -0.25 * neckR, 2.0};
+  TorsoSection neckTop = neckBase;
+  neckTop.y += 8.0;
   body.torso = {hip,
                 section(y.waist, d.waist_girth, 0.75, 2.2, 0.0),
                 section(y.underbust, underbustGirth, 0.70, 2.2, 0.03 * d.bust_girth / (2 * kPi)),
                 bust,
                 armpit,
                 shoulder,
-                neckBase};
+                neckBase,
+                neckTop};
 
-  // Neck and head: the head's top is the body's height.
-  const Vec3 headCentre(0.0, y.head_top - 115.0, 5.0);
+  // Neck and head: the head's top is the body's height. The neck above its base is a little thinner
+  // than the base section, so that the blend does not thicken the neck base girth.
+  const Vec3 headCentre(0.0, y.head_top - 105.0, 5.0);
   body.limbs.push_back({Vec3(0.0, y.nape - 20.0, neckBase.centre_z), Vec3(0.0, headCentre.y() - 40.0, -0.1 * neckR),
-                        neckR, 0.95 * neckR});
-  body.blobs.push_back({headCentre, Vec3(78.0, 115.0, 98.0)});
+                        0.8 * neckR, 0.78 * neckR});
+  body.blobs.push_back({headCentre, Vec3(74.0, 105.0, 92.0)});
 
   // Arms in A-pose, 45° from vertical, from the shoulder joint over the elbow to the wrist; the arm length
   // runs from the shoulder point, so the joint sits an upper-arm radius in from it.
@@ -93,7 +98,7 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
   // Legs: thighs cut flat inside the torso, deeper than wide, and apart enough at the top that the
   // crotch stays open down to the torso's lowest point (their gap exceeds what the blend fills);
   // knees, ankles, and feet whose soles touch y = 0.
-  const double legBlend = 35.0, thighGap = 26.0;
+  const double legBlend = 35.0, thighGap = 40.0;
   const double thighR = 0.5 * (0.9 * hip.half_width - thighGap);
   const double legX = 0.5 * thighGap + thighR;
   const double cutY = y.crotch + 0.6 * capHeight;  // where the rounded torso still contains the thighs

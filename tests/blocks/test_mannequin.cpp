@@ -60,6 +60,14 @@ TEST(Mannequin, DefaultSizeIsWatertightAndHitsItsGirthsWithin1Percent) {
   EXPECT_NEAR(g.bust / m.bust_girth, 1.0, 0.01);
   EXPECT_NEAR(g.waist / m.waist_girth, 1.0, 0.01);
   EXPECT_NEAR(g.hip / m.hip_girth, 1.0, 0.01);
+  // Inside leg: the crotch, the lowest point of the body on its centre line above the knees.
+  double crotch = 1e9;
+  for (const Vec3& v : body.mesh.vertices)
+    if (std::abs(v.x()) < 0.008 && v.y() > 0.5 && v.y() < 1.0) crotch = std::min(crotch, v.y());
+  EXPECT_NEAR(1000.0 * crotch / m.inside_leg_length, 1.0, 0.01);
+  // Neck base girth: the section at the nape, back waist length above the waist line.
+  const double nape = proportionsFor(m).waist_height + m.back_waist_length;
+  EXPECT_NEAR(1000.0 * test::sectionGirth(body.mesh, nape / 1000.0) / m.neck_base_girth, 1.0, 0.015);
   // A woman's body of 1.68 m and these girths holds about 55–70 litres.
   EXPECT_GT(signedVolume(body.mesh), 0.045);
   EXPECT_LT(signedVolume(body.mesh), 0.080);
