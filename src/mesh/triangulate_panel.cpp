@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -11,6 +10,7 @@
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
 #include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include "seamster/geometry/polygon.h"
 #include "seamster/mesh/smoothing.h"
@@ -19,7 +19,12 @@ namespace seamster {
 namespace {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase = CGAL::Delaunay_mesh_vertex_base_2<Kernel>;
+// Each vertex carries its index in the output (-1 until it gets one), instead of a handle → index map.
+struct OutputIndex {
+  int value = -1;
+};
+using VertexBase =
+    CGAL::Delaunay_mesh_vertex_base_2<Kernel, CGAL::Triangulation_vertex_base_with_info_2<OutputIndex, Kernel>>;
 using FaceBase = CGAL::Delaunay_mesh_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_predicates_tag>;
@@ -46,17 +51,16 @@ std::optional<PlanarMesh> triangulatePanel(const std::vector<Vec2>& boundary,
     return std::nullopt;
   }
   Cdt cdt;
-  std::map<VertexHandle, int> indexOf;
   PlanarMesh out;
   std::vector<VertexHandle> boundaryHandles;
   try {
     for (const Vec2& p : boundary) {
       VertexHandle v = cdt.insert(toCgal(p));
-      if (indexOf.count(v)) {
+      if (v->info().value >= 0) {
         fail(error, "two boundary points coincide");
         return std::nullopt;
       }
-      indexOf[v] = static_cast<int>(out.points.size());
+      v->info().value = static_cast<int>(out.points.size());
       out.points.push_back(p);
       boundaryHandles.push_back(v);
     }
@@ -81,9 +85,11 @@ std::optional<PlanarMesh> triangulatePanel(const std::vector<Vec2>& boundary,
       for (std::size_t i = 0; i + 1 < handles.size(); ++i) cdt.insert_constraint(handles[i], handles[i + 1]);
       out.lines.emplace_back();
       for (VertexHandle v : handles) {
-        auto [it, inserted] = indexOf.emplace(v, static_cast<int>(out.points.size()));
-        if (inserted) out.points.push_back(fromCgal(v->point()));
-        out.lines.back().push_back(it->second);
+        if (v->info().value < 0) {
+          v->info().value = static_cast<int>(out.points.size());
+          out.points.push_back(fromCgal(v->point()));
+        }
+        out.lines.back().push_back(v->info().value);
       }
     }
   } catch (const Cdt::Intersection_of_constraints_exception&) {
@@ -104,17 +110,17 @@ std::optional<PlanarMesh> triangulatePanel(const std::vector<Vec2>& boundary,
   const std::size_t constrainedCount = out.points.size();
   // Boundary edges must have survived unsplit: every constrained vertex is one we inserted.
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
-    if (indexOf.count(v)) continue;
+    if (v->info().value >= 0) continue;
     if (cdt.are_there_incident_constraints(v)) {
       fail(error, "refinement split a constrained edge");
       return std::nullopt;
     }
-    indexOf[v] = static_cast<int>(out.points.size());
+    v->info().value = static_cast<int>(out.points.size());
     out.points.push_back(fromCgal(v->point()));
   }
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     if (!f->is_in_domain()) continue;
-    out.triangles.push_back({indexOf.at(f->vertex(0)), indexOf.at(f->vertex(1)), indexOf.at(f->vertex(2))});
+    out.triangles.push_back({f->vertex(0)->info().value, f->vertex(1)->info().value, f->vertex(2)->info().value});
   }
   std::vector<bool> fixed(out.points.size(), false);
   std::fill(fixed.begin(), fixed.begin() + static_cast<std::ptrdiff_t>(constrainedCount), true);
