@@ -9,6 +9,7 @@
 #include "args.h"
 #include "commands.h"
 #include "seamster/io/garment_export.h"
+#include "seamster/mesh/edge_flips.h"
 #include "seamster/io/pattern_json.h"
 #include "seamster/mesh/mesh_pattern.h"
 #include "seamster/mesh/mesh_report.h"
@@ -88,7 +89,8 @@ int runMesh(const CommandArgs& argv) {
                            "Triangulates every panel (constrained Delaunay refinement), gives both sides of every\n"
                            "seam the same vertex count and prints per panel the vertices, triangles and quality\n"
                            "(Q = mean 4*sqrt(3)*A/(a^2+b^2+c^2), min q, min angle) and per seam both lengths.\n"
-                           "Smoothing runs before and, with --subdivide, again after subdividing.",
+                           "A subdivided mesh is edge-flipped towards Delaunay (outline and internal lines kept),\n"
+                           "then smoothed again when --smooth is given.",
                            specs);
     return kExitOk;
   }
@@ -121,6 +123,7 @@ int runMesh(const CommandArgs& argv) {
   if (diag.hasErrors()) return kExitInvalidInput;
   if (scheme) {
     mesh = subdivide(mesh, *scheme);
+    flipToDelaunay(mesh);
     smoothGarment(mesh, options.smoothLambda, options.smoothIterations);
   }
 

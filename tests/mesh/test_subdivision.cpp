@@ -7,6 +7,7 @@
 #include "grid_mesh.h"
 #include "mesh_fixtures.h"
 #include "seamster/geometry/polygon.h"
+#include "seamster/mesh/edge_flips.h"
 #include "seamster/mesh/mesh_pattern.h"
 #include "seamster/mesh/mesh_quality.h"
 #include "seamster/mesh/smoothing.h"
@@ -105,6 +106,39 @@ TEST(Subdivision, DoesNotRaiseQualityButSmoothingAfterwardsDoes) {
     for (const BoundaryVertex& b : info.boundary) fixed[static_cast<std::size_t>(b.vertex)] = true;
   smoothLaplacian(fine.points, fine.triangles, fixed, 0.5, 5);
   EXPECT_GT(meshQuality(fine.points, fine.triangles).mean, q1);
+}
+
+TEST(Subdivision, EdgeFlipsAfterVertexInsertionRaiseQualityAndKeepSeams) {
+  // 1→3 leaves a long thin triangle across every old edge; flipping the old interior edges removes them.
+  const PatternDocument doc = test::loadExample("bodice_dart.json");
+  MeshOptions options;
+  options.edgeLength_mm = 20.0;
+  const GarmentMesh coarse = meshPattern(doc, options);
+  GarmentMesh fine = subdivide(coarse, SubdivisionScheme::VertexInsertion1to3);
+  const double before = meshQuality(fine.points, fine.triangles).mean;
+  const std::vector<Triangle> unflipped = fine.triangles;
+  EXPECT_GT(flipToDelaunay(fine), 0);
+  EXPECT_GT(meshQuality(fine.points, fine.triangles).mean, before + 0.2);
+  EXPECT_NEAR(area(fine.points, fine.triangles), area(fine.points, unflipped), 1e-6);
+  for (const Triangle& t : fine.triangles)
+    EXPECT_GT(orient2d(fine.points[static_cast<std::size_t>(t[0])], fine.points[static_cast<std::size_t>(t[1])],
+                       fine.points[static_cast<std::size_t>(t[2])]), 0.0);
+  // Outline edges survive: consecutive seam vertices are still joined by an edge.
+  std::set<std::pair<int, int>> edges;
+  for (const Triangle& t : fine.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      edges.insert({std::min(a, b), std::max(a, b)});
+    }
+  for (const SeamMatch& m : fine.seams)
+    for (const std::vector<int>* side : {&m.sideA, &m.sideB})
+      for (std::size_t i = 0; i + 1 < side->size(); ++i)
+        EXPECT_TRUE(edges.count({std::min((*side)[i], (*side)[i + 1]), std::max((*side)[i], (*side)[i + 1])}));
+  // A regular grid is already Delaunay (cocircular squares): nothing to flip.
+  TriMesh grid = test::gridMesh(4, 4);
+  std::vector<Vec2> flat;
+  for (const Vec3& v : grid.vertices) flat.emplace_back(v.x(), v.y());
+  EXPECT_EQ(flipToDelaunay(flat, grid.triangles, {}), 0);
 }
 
 }  // namespace
