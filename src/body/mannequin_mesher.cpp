@@ -2,6 +2,7 @@
 
 #include <CGAL/Complex_2_in_triangulation_3.h>
 #include <CGAL/Implicit_surface_3.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh_default_triangulation_3.h>
 #include <CGAL/make_surface_mesh.h>
 
@@ -40,7 +41,12 @@ TriMesh polygonise(const BodyShape& shape, const Vec3& inside_mm, double facetSi
                                                        1e-6);
   CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facetSize_mm * units::kMetresPerMillimetre,
                                                      facetDistance_mm * units::kMetresPerMillimetre);
+  // The mesher seeds its refinement with random rays drawn from CGAL's thread-local default generator;
+  // a fixed seed (restored afterwards) makes the same sizes give the same mesh, file for file.
+  const CGAL::Random previous = CGAL::get_default_random();
+  CGAL::get_default_random() = CGAL::Random(2006);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());
+  CGAL::get_default_random() = previous;
 
   TriMesh mesh;
   std::map<Tr::Vertex_handle, int> index;

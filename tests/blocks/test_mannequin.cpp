@@ -67,7 +67,10 @@ TEST(Mannequin, DefaultSizeIsWatertightAndHitsItsGirthsWithin1Percent) {
   EXPECT_NEAR(1000.0 * crotch / m.inside_leg_length, 1.0, 0.01);
   // Neck base girth: the section at the nape, back waist length above the waist line.
   const double nape = proportionsFor(m).waist_height + m.back_waist_length;
-  EXPECT_NEAR(1000.0 * test::sectionGirth(body.mesh, nape / 1000.0) / m.neck_base_girth, 1.0, 0.015);
+  const double neck = 1000.0 * test::sectionGirth(body.mesh, nape / 1000.0);
+  EXPECT_NEAR(neck / m.neck_base_girth, 1.0, 0.015);
+  std::printf("size 38: %d triangles, bust %.1f waist %.1f hip %.1f neck base %.1f mm, crotch %.1f mm, height %.1f mm\n",
+              body.mesh.triangleCount(), g.bust, g.waist, g.hip, neck, 1000.0 * crotch, 1000.0 * hi);
   // A woman's body of 1.68 m and these girths holds about 55–70 litres.
   EXPECT_GT(signedVolume(body.mesh), 0.045);
   EXPECT_LT(signedVolume(body.mesh), 0.080);
@@ -89,6 +92,16 @@ TEST(Mannequin, EverySizeOfTheChartBuildsAndMeasuresBack) {
     EXPECT_NEAR(g.waist / e.measurements.waist_girth, 1.0, 0.01) << what;
     EXPECT_NEAR(g.hip / e.measurements.hip_girth, 1.0, 0.01) << what;
   }
+}
+
+TEST(Mannequin, SameSizesGiveTheSameMesh) {
+  MannequinOptions coarse;
+  coarse.facet_size_mm = 30.0;
+  const Mannequin a = generateMannequin(defaultMeasurements(), coarse);
+  const Mannequin b = generateMannequin(defaultMeasurements(), coarse);
+  ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.mesh.vertices, b.mesh.vertices);
 }
 
 TEST(Mannequin, RejectsImpossibleMeasurementsWithTheirLocation) {
