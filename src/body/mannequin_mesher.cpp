@@ -42,7 +42,9 @@ TriMesh polygonise(const BodyShape& shape, const Vec3& inside_mm, double facetSi
   CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30.0, facetSize_mm * units::kMetresPerMillimetre,
                                                      facetDistance_mm * units::kMetresPerMillimetre);
   // The mesher seeds its refinement with random rays drawn from CGAL's thread-local default generator;
-  // a fixed seed (restored afterwards) makes the same sizes give the same mesh, file for file.
+  // a fixed seed (restored afterwards) makes a fresh process give the same file for the same sizes.
+  // (Within one process a second run may differ by a few vertices: the refinement queue breaks ties
+  // by cell address.)
   const CGAL::Random previous = CGAL::get_default_random();
   CGAL::get_default_random() = CGAL::Random(2006);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());

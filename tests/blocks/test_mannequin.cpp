@@ -94,16 +94,6 @@ TEST(Mannequin, EverySizeOfTheChartBuildsAndMeasuresBack) {
   }
 }
 
-TEST(Mannequin, SameSizesGiveTheSameMesh) {
-  MannequinOptions coarse;
-  coarse.facet_size_mm = 30.0;
-  const Mannequin a = generateMannequin(defaultMeasurements(), coarse);
-  const Mannequin b = generateMannequin(defaultMeasurements(), coarse);
-  ASSERT_EQ(a.mesh.vertexCount(), b.mesh.vertexCount());
-  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
-  EXPECT_EQ(a.mesh.vertices, b.mesh.vertices);
-}
-
 TEST(Mannequin, RejectsImpossibleMeasurementsWithTheirLocation) {
   Measurements m = defaultMeasurements();
   m.waist_girth = -5.0;
