@@ -9,6 +9,7 @@
 #include "seamster/geometry/polygon.h"
 #include "seamster/mesh/mesh_pattern.h"
 #include "seamster/mesh/mesh_quality.h"
+#include "seamster/mesh/mesh_report.h"
 #include "seamster/pattern/panel_geometry.h"
 
 namespace seamster {
@@ -238,6 +239,53 @@ TEST(MeshPattern, NonPositiveEdgeLengthIsAnError) {
     EXPECT_EQ(meshPattern(doc, options, &diag).vertexCount(), 0);
     EXPECT_TRUE(diag.hasErrors());
   }
+}
+
+TEST(MeshPattern, AttachingSeamsKeepTheirPairsButMergeNothing) {
+  // A pocket attached by its bottom edge onto a panel, plus a sewing seam ending at the same pocket corner:
+  // the attaching pairs are reported, but the corner forms no junction with the panel.
+  const std::vector<Vec2> square{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  const PatternDocument doc = documentWith(
+      {polygonPanel("panel", {{0, 0}, {300, 0}, {300, 300}, {0, 300}}), polygonPanel("pocket", square), polygonPanel("flap", square)},
+      {test::seam("pocket bottom", SeamKind::Attaching, {"pocket", 0.0, 1.0, SeamDirection::Forward}, {"panel", 0.0, 1.0 / 3.0, SeamDirection::Forward}),
+       test::seam("flap", SeamKind::Sewing, {"pocket", 3.0, 4.0, SeamDirection::Forward}, {"flap", 1.0, 2.0, SeamDirection::Reverse})});
+  Diagnostics diag;
+  const GarmentMesh mesh = meshPattern(doc, {}, &diag);
+  ASSERT_FALSE(diag.hasErrors());
+  ASSERT_EQ(mesh.seams.size(), 2u);
+  EXPECT_EQ(mesh.seams[0].kind, SeamKind::Attaching);
+  EXPECT_EQ(mesh.seams[0].sideA.size(), mesh.seams[0].sideB.size());
+  EXPECT_EQ(edgePairs(mesh.seams[0]).size(), mesh.seams[0].sideA.size() - 1);
+  EXPECT_TRUE(mesh.junctions.empty());
+}
+
+TEST(MeshPattern, DocumentJunctionGroupsItsPoints) {
+  const std::vector<Vec2> square{{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  PatternDocument doc = documentWith({polygonPanel("A", square), polygonPanel("B", square), polygonPanel("C", square)});
+  doc.junctions.push_back({"armpit", {{"A", 1.0}, {"B", 2.0}, {"C", 2.5}}});
+  Diagnostics diag;
+  const GarmentMesh mesh = meshPattern(doc, {}, &diag);
+  ASSERT_FALSE(diag.hasErrors());
+  ASSERT_EQ(mesh.junctions.size(), 1u);
+  ASSERT_EQ(mesh.junctions[0].size(), 3u);
+  const Vec2 expected[] = {{100, 0}, {100, 100}, {50, 100}};
+  for (int k = 0; k < 3; ++k)
+    EXPECT_LT((mesh.points[static_cast<std::size_t>(mesh.junctions[0][static_cast<std::size_t>(k)])] - expected[k]).norm(), 1e-9);
+}
+
+TEST(MeshPattern, ReportGivesLengthsMismatchAndPairs) {
+  const PatternDocument doc = documentWith(
+      {polygonPanel("long", {{0, 0}, {100, 0}, {100, 300}, {0, 300}}), polygonPanel("short", {{0, 0}, {100, 0}, {100, 200}, {0, 200}})},
+      {test::seam("s", SeamKind::Sewing, {"long", 1.0, 2.0, SeamDirection::Forward}, {"short", 3.0, 4.0, SeamDirection::Reverse})});
+  const MeshReport r = reportMesh(meshPattern(doc));
+  ASSERT_EQ(r.seams.size(), 1u);
+  EXPECT_NEAR(r.seams[0].mismatch_pct, 100.0 / 3.0, 1e-9);
+  EXPECT_EQ(r.seams[0].verticesA, 31);
+  EXPECT_EQ(r.seams[0].verticesB, 31);
+  EXPECT_EQ(r.seamPairs, 31);
+  ASSERT_EQ(r.panels.size(), 2u);
+  EXPECT_GE(r.panels[0].quality.mean, 0.9);
+  EXPECT_EQ(r.vertices, r.panels[0].vertices + r.panels[1].vertices);
 }
 
 }  // namespace

@@ -34,6 +34,19 @@ struct SeamMatch {
   double lengthA_mm = 0.0, lengthB_mm = 0.0;
 };
 
+/// One edge pair of a seam (§3.4): edge (a0, a1) is sewn to edge (b0, b1), a0 merging with b0, a1 with b1.
+struct SeamEdgePair {
+  int a0 = -1, a1 = -1, b0 = -1, b1 = -1;
+};
+
+/// The seam's edge pairs: consecutive entries of its two sides.
+inline std::vector<SeamEdgePair> edgePairs(const SeamMatch& seam) {
+  std::vector<SeamEdgePair> pairs;
+  for (std::size_t i = 0; i + 1 < seam.sideA.size() && i + 1 < seam.sideB.size(); ++i)
+    pairs.push_back({seam.sideA[i], seam.sideA[i + 1], seam.sideB[i], seam.sideB[i + 1]});
+  return pairs;
+}
+
 struct GarmentMesh {
   std::vector<Vec2> points;        ///< #V 2D positions in their panel's coordinates, mm (also the UVs)
   std::vector<int> panelOf;        ///< #V panel index of each vertex
