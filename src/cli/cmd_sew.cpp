@@ -39,6 +39,7 @@ const std::vector<OptionSpec> kSewOptions = {
     {"substeps", true, "time steps per frame (default 2 implicit Euler, 20 XPBD)"},
     {"iterations", true, "CG iteration cap (implicit Euler) or sweeps per substep (XPBD)"},
     {"tolerance", true, "CG relative residual (implicit Euler, default 1e-5)"},
+    {"no-self-collision", false, "skip cloth–cloth proximity (faster; for single-layer drapes)"},
     {"threads", true, "worker threads (default 1); results are identical for any count"},
 };
 
@@ -134,6 +135,7 @@ int runSew(const CommandArgs& argv) {
     throw UsageError("--substeps, --iterations and --tolerance must be positive");
   setup.sewing.method = sewing;
   setup.stop.maxFrames = maxFrames;
+  setup.collision.selfCollision = !args.flag("no-self-collision");
   setup.threads = threads;
 
   const auto wallStart = std::chrono::steady_clock::now();

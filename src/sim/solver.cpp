@@ -107,8 +107,10 @@ class SolverState {
     return true;
   }
 
-  // One time step of length h: integrate, collide, snap and weld seams.
-  void timeStep(double h, const Vec3& gravity) {
+  // One time step of length h: integrate, collide, snap and weld seams. Cloth–cloth proximity runs once a
+  // frame, after its last step: cloth moves well under the layer thickness in a frame, and the spatial hash
+  // is the dearest part of a step (measured: docs/performance.md).
+  void timeStep(double h, const Vec3& gravity, bool lastOfFrame) {
     const StepInputs in{model, pinned, contacts, gravity, setup.integrator.airDrag, pool};
     const std::vector<double>* filterPressed = nullptr;
     if (implicit) {
@@ -117,7 +119,7 @@ class SolverState {
     } else {
       xpbd->step(state, in, h);
     }
-    if (setup.collision.selfCollision) selfCollision.resolve(state, welds, pool);
+    if (setup.collision.selfCollision && lastOfFrame) selfCollision.resolve(state, welds, pool);
     respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed, contacts, pool);
     welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
     welds.enforce(state, model.mass, pinned);
@@ -212,7 +214,7 @@ FramePtr Solver::step() {
     long steps = next->steps;
     long efficiency = next->sewingEfficiencySteps;
     for (int k = 0; k < s.substeps && ok; ++k) {
-      s.timeStep(h, gravity);
+      s.timeStep(h, gravity, k + 1 == s.substeps);
       ++steps;
       if (efficiency < 0 && s.meanGap() < kEfficiencyFraction * s.startGap) efficiency = steps;
       ok = s.healthy();
@@ -254,7 +256,12 @@ FramePtr Solver::step() {
     if (s.drapingFrames >= kMinDrapingFrames && next->measures.movingFraction < s.setup.stop.settleFraction)
       next->status = SimStatus::Settled;
   }
-  if (next->status == SimStatus::Running && next->frame >= s.setup.stop.maxFrames) next->status = SimStatus::FrameLimit;
+  if (next->status == SimStatus::Running && next->frame >= s.setup.stop.maxFrames) {
+    next->status = SimStatus::FrameLimit;
+    warnings_.push_back("did not settle within " + std::to_string(next->frame) + " frames: " +
+                        std::to_string(static_cast<int>(100.0 * next->measures.movingFraction + 0.5)) +
+                        " % of vertices still moved more than the settle threshold in the last frame");
+  }
   frame_ = next;
   return frame_;
 }

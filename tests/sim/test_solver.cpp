@@ -122,5 +122,14 @@ TEST(Determinism, AnyThreadCountGivesTheSameBits) {
   }
 }
 
+TEST(Determinism, GoldenHashOfAShortSewingRun) {
+  // Guards against silent drift: any change to the model, an integrator or the sewing schedule moves this
+  // hash. Update it deliberately, with the reason in the commit message.
+  SimSetup s = twoPanelSetup(5, 4, 0.03, 0.05);
+  s.stop.maxFrames = 10;
+  const FramePtr f = Solver(s).run();
+  EXPECT_EQ(positionHash(f->positions), 7161230256907971397ULL) << std::hex << positionHash(f->positions);
+}
+
 }  // namespace
 }  // namespace seamster::sim

@@ -1,0 +1,85 @@
+// The thesis's scenes (§4.5) end to end: pattern → mesh (coarse, 25–30 mm edges) → sew → measures.
+// Acceptance: settled, every seam closed (gap ≤ 1 mm), nothing inside a collider, no self-intersection,
+// strain p95 ≤ 3 %; and the five-spring seam is rounder than the constraint method's crease.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "seamster/body/distance_field.h"
+#include "seamster/io/body_import.h"
+#include "seamster/sim/body_collider.h"
+#include "seamster/sim/garment_measures.h"
+#include "seamster/sim/solver.h"
+#include "sim/sim_test_scenes.h"
+
+namespace seamster::sim {
+namespace {
+
+void expectAcceptable(const Solver& solver, const FramePtr& f, const char* scene) {
+  EXPECT_EQ(f->status, SimStatus::Settled) << scene;
+  const GarmentMeasures m = measureGarment(solver, *f);
+  EXPECT_LE(m.seamGapMax, 1e-3) << scene;
+  EXPECT_EQ(m.openSeamPairs, 0) << scene;
+  EXPECT_EQ(m.penetratingVertices, 0) << scene << ", deepest " << m.penetrationMax;
+  EXPECT_EQ(m.selfIntersections, 0) << scene;
+  EXPECT_LE(m.strainP95, 0.03) << scene;
+}
+
+TEST(Scenes, FourPiecesSewnInAPlaneMeetAtTheCentre) {
+  SimSetup s = testing::patternSetup("scenes/four_pieces_plane.json", 25.0);
+  ASSERT_GT(s.vertexCount(), 0);
+  s.gravity = Vec3::Zero();  // sewn in the plane, as in the thesis
+  Solver solver(s);
+  const FramePtr f = solver.run();
+  expectAcceptable(solver, f, "four pieces, plane");
+  for (const Vec3& p : f->positions) EXPECT_LT(std::abs(p.z()), 1e-3);
+}
+
+TEST(Scenes, FiveSpringSewingRoundsTheSeamWhereTheConstraintMethodCreasesIt) {
+  double dihedral[2] = {0.0, 0.0};
+  for (SewingMethod method : {SewingMethod::FiveSpring, SewingMethod::ConstraintForce}) {
+    SimSetup s = testing::patternSetup("scenes/four_pieces_3d.json", 25.0);
+    ASSERT_GT(s.vertexCount(), 0);
+    s.gravity = Vec3::Zero();
+    s.sewing.method = method;
+    Solver solver(s);
+    const FramePtr f = solver.run();
+    expectAcceptable(solver, f, toString(method));
+    double sum = 0.0;
+    for (const SeamPairing& seam : s.seams) sum += meanSeamDihedral(solver, *f, seam);
+    dihedral[method == SewingMethod::FiveSpring ? 0 : 1] = sum / static_cast<double>(s.seams.size());
+  }
+  // Four flat faces closing into a tube must turn 360° in total; the constraint method puts all of it at
+  // the four seams (dihedral near 90°), five springs ask the seam to be flat and spread the turn.
+  EXPECT_GT(dihedral[0], dihedral[1] + 0.3) << "five-spring " << dihedral[0] << " rad, constraint " << dihedral[1];
+  EXPECT_LT(dihedral[1], 0.65 * M_PI);
+}
+
+TEST(Scenes, CircularTableclothSettlesOnARoundTable) {
+  SimSetup s = testing::patternSetup("scenes/tablecloth.json", 30.0);
+  ASSERT_GT(s.vertexCount(), 0);
+  Solver solver(s);
+  const FramePtr f = solver.run();
+  expectAcceptable(solver, f, "tablecloth");
+  // The middle rests on the table top at the skin offset; the rim hangs below it.
+  double lowest = 1e9;
+  for (const Vec3& p : f->positions) lowest = std::min(lowest, p.y());
+  EXPECT_LT(lowest, 0.75 - 0.05);
+}
+
+TEST(Scenes, TwoPanelSkirtOnTheBody) {
+  const std::filesystem::path body = std::filesystem::path(SEAMSTER_SHARED_DATA) / "bodies/garmentcode/mean_all.obj";
+  if (!std::filesystem::exists(body)) GTEST_SKIP() << "shared body " << body << " is absent";
+  BodyLoad load = loadBody(body);
+  ASSERT_TRUE(load.body);
+  SimSetup s = testing::patternSetup("scenes/skirt_two_panel_on_body.json", 30.0);
+  ASSERT_GT(s.vertexCount(), 0);
+  s.colliders.push_back(makeBodyCollider(std::make_shared<const DistanceField>(DistanceField::build(load.body->mesh))));
+  Solver solver(s);
+  const FramePtr f = solver.run();
+  expectAcceptable(solver, f, "two-panel skirt");
+}
+
+}  // namespace
+}  // namespace seamster::sim
