@@ -72,9 +72,14 @@ void MainWindow::buildDocks() {
   measurements_ = new MeasurementsDock(*view_, this);
   addDockWidget(Qt::RightDockWidgetArea, properties_);
   addDockWidget(Qt::RightDockWidgetArea, seams_);
-  addDockWidget(Qt::LeftDockWidgetArea, measurements_);
-  addDockWidget(Qt::LeftDockWidgetArea, mesh_);
+  addDockWidget(Qt::RightDockWidgetArea, measurements_);
+  addDockWidget(Qt::RightDockWidgetArea, mesh_);
+  tabifyDockWidget(properties_, measurements_);
+  tabifyDockWidget(properties_, mesh_);
+  properties_->raise();
   addDockWidget(Qt::BottomDockWidgetArea, log_);
+  resizeDocks({log_}, {90}, Qt::Vertical);
+  resizeDocks({properties_}, {330}, Qt::Horizontal);
   connect(mesh_, &MeshPreview::message, log_, &LogDock::append);
 }
 
@@ -112,10 +117,23 @@ void MainWindow::buildActions() {
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = session_.undoStack().createUndoAction(this, tr("&Undo"));
+  // Fixed texts keep the toolbar still; what would be undone shows in the tooltip.
+  QUndoStack& stack = session_.undoStack();
+  QAction* undo = new QAction(tr("&Undo"), this);
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = session_.undoStack().createRedoAction(this, tr("&Redo"));
+  QAction* redo = new QAction(tr("&Redo"), this);
   redo->setShortcuts(QKeySequence::Redo);  // Ctrl+Shift+Z and Ctrl+Y on Linux
+  connect(undo, &QAction::triggered, &stack, &QUndoStack::undo);
+  connect(redo, &QAction::triggered, &stack, &QUndoStack::redo);
+  const auto updateUndo = [&stack, undo, redo] {
+    undo->setEnabled(stack.canUndo());
+    redo->setEnabled(stack.canRedo());
+    undo->setToolTip(tr("Undo %1").arg(stack.undoText()));
+    redo->setToolTip(tr("Redo %1").arg(stack.redoText()));
+  };
+  connect(&stack, &QUndoStack::indexChanged, this, updateUndo);
+  connect(&stack, &QUndoStack::cleanChanged, this, updateUndo);
+  updateUndo();
   edit->addAction(undo);
   edit->addAction(redo);
   bar->addAction(undo);

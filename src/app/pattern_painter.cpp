@@ -106,6 +106,12 @@ void PatternPainter::panels(const PatternDocument& doc, const Selection& selecti
       p_.setPen(QPen(style::kSelection, 4.0, Qt::SolidLine, Qt::RoundCap));
       polyline(flatten(panel.outline[static_cast<std::size_t>(selection.segment)], 0.3 * view_.mmPerPixel()));
     }
+  }
+}
+
+void PatternPainter::panelLabels(const PatternDocument& doc) {
+  for (const Panel& panel : doc.panels) {
+    if (panel.outline.empty()) continue;
     // Name and area where the panel's bulk is (the polygon centroid).
     const Polygon poly = outlinePolygon(panel, 1.0);
     Vec2 c = Vec2::Zero();
@@ -152,12 +158,16 @@ void PatternPainter::seams(const PatternDocument& doc, const Selection& selectio
     const bool emphasised = i == selection.seam;
     const QString name = QString::fromStdString(seam.name);
     const QString mismatch = QString::number(100.0 * seamMismatch(doc, seam), 'f', 1) + " %";
-    seamSide(sidePolyline(*pa, seam.a), colour, name + " A " + formatLength(la), emphasised);
-    seamSide(sidePolyline(*pb, seam.b), colour, name + " B " + formatLength(lb) + " · Δ " + mismatch, emphasised);
+    // Side A names the seam, side B tells the mismatch; staggered so facing sides' labels do not collide.
+    seamSide(sidePolyline(*pa, seam.a), colour, name + " · " + formatLength(la), emphasised,
+             seam.a.direction == SeamDirection::Forward, 0.4);
+    seamSide(sidePolyline(*pb, seam.b), colour, formatLength(lb) + " · Δ " + mismatch, emphasised,
+             seam.b.direction == SeamDirection::Forward, 0.6);
   }
 }
 
-void PatternPainter::seamSide(const std::vector<Vec2>& pts, const QColor& colour, const QString& text, bool emphasised) {
+void PatternPainter::seamSide(const std::vector<Vec2>& pts, const QColor& colour, const QString& text, bool emphasised,
+                              bool forward, double labelAt) {
   if (pts.size() < 2) return;
   std::vector<QPointF> s;
   for (const Vec2& q : pts) s.push_back(view_.toScreen(q));
@@ -177,11 +187,18 @@ void PatternPainter::seamSide(const std::vector<Vec2>& pts, const QColor& colour
     const auto [at, dir] = along(s, f);
     arrow(at + dir * 6, dir, 11, colour);
   }
-  const auto [mid, dir] = along(s, 0.5);
-  // Labels sit outside the panel: outlines run counter-clockwise, so outside is to the right in pattern
-  // space, which is to the left on a y-down screen... unless the side runs against the outline.
-  const QPointF normal(dir.y(), -dir.x());
-  label(mid + normal * 16, text, colour.darker(130), 9, true);
+  const auto [at, dir] = along(s, labelAt);
+  // Right of the direction in pattern space (y up) is (−d.y, d.x) on the y-down screen. The label runs
+  // along the band, kept upright, so it fits in the narrow gaps between panels.
+  const QPointF outside = forward ? QPointF(-dir.y(), dir.x()) : QPointF(dir.y(), -dir.x());
+  double angle = std::atan2(dir.y(), dir.x()) * 180.0 / M_PI;
+  if (angle > 90.0) angle -= 180.0;
+  if (angle < -90.0) angle += 180.0;
+  p_.save();
+  p_.translate(at + outside * 15.0);
+  p_.rotate(angle);
+  label(QPointF(0, 0), text, colour.darker(130), 9, true);
+  p_.restore();
 }
 
 void PatternPainter::arrow(const QPointF& tip, const QPointF& direction, double size, const QColor& colour) {
@@ -219,10 +236,10 @@ void PatternPainter::handles(const PatternDocument& doc, const Selection& select
       p_.setBrush(hot ? style::kSelection : QColor(Qt::white));
       p_.drawRect(QRectF(v.x() - r, v.y() - r, 2 * r, 2 * r));
       if (open) {
-        // Segment lengths, just outside the outline (to the right of a counter-clockwise edge).
+        // Segment lengths just inside the outline (left of a counter-clockwise edge); seam labels go outside.
         const Vec2 m = evaluate(b, 0.5);
         const Vec2 t = derivative(b, 0.5).normalized();
-        const QPointF at = view_.toScreen(m + Vec2(t.y(), -t.x()) * (14 * view_.mmPerPixel()));
+        const QPointF at = view_.toScreen(m + Vec2(-t.y(), t.x()) * (34 * view_.mmPerPixel()));
         label(at, formatLength(arcLength(b)), style::kText, 8);
       }
     }

@@ -18,13 +18,18 @@ class PatternPainter {
 
   void grid();
   void panels(const PatternDocument& doc, const Selection& selection);
+  /// Names and areas, drawn after anything that may cover the fills (the mesh preview).
+  void panelLabels(const PatternDocument& doc);
   void seams(const PatternDocument& doc, const Selection& selection);
   void handles(const PatternDocument& doc, const Selection& selection);
 
   /// A polyline in pattern space, in the current pen.
   void polyline(const std::vector<Vec2>& pts);
-  /// A seam side in sewing order: a band, two arrows and a label at its middle.
-  void seamSide(const std::vector<Vec2>& pts, const QColor& colour, const QString& label, bool emphasised);
+  /// A seam side in sewing order: a band, a dot at the sewing start, two arrows along the sewing direction
+  /// and a label outside the panel at `labelAt` (fraction of its length). `forward`: the side runs along
+  /// the outline (counter-clockwise), so outside is to its right.
+  void seamSide(const std::vector<Vec2>& pts, const QColor& colour, const QString& label, bool emphasised, bool forward,
+                double labelAt = 0.5);
   /// A text with a light halo so it stays legible over fills and lines.
   void label(const QPointF& at, const QString& text, const QColor& colour, int pointSize = 9, bool bold = false);
 

@@ -82,13 +82,16 @@ void PatternView::zoomToFit() {
   const PatternDocument& doc = session_.document();
   Vec2 lo(0, 0), hi(600, 400);  // an empty document shows a 60 × 40 cm table
   bool first = true;
+  const auto include = [&](const Vec2& c) {
+    lo = first ? c : lo.cwiseMin(c);
+    hi = first ? c : hi.cwiseMax(c);
+    first = false;
+  };
   for (const Panel& p : doc.panels)
     for (const Bezier& b : p.outline)
-      for (const Vec2& c : b.controls) {
-        lo = first ? c : lo.cwiseMin(c);
-        hi = first ? c : hi.cwiseMax(c);
-        first = false;
-      }
+      for (const Vec2& c : b.controls) include(c);
+  for (const auto& outline : guideOutlines_)
+    for (const Vec2& c : outline) include(c);
   view_.fit(lo, hi, QRectF(rect()));
   update();
 }
@@ -112,20 +115,30 @@ void PatternView::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   PatternPainter draw(painter, view_, QRectF(rect()));
   draw.grid();
-  painter.setPen(QPen(style::kBlock, 1.2, Qt::DashLine));
-  for (const auto& outline : guideOutlines_) draw.polyline(outline);
-  painter.setBrush(style::kBlock);
-  for (const Vec2& k : guidePoints_) painter.drawEllipse(view_.toScreen(k), 3, 3);
+  // The basic-block guide: a faint fill under a dashed outline, key points as rings to snap to.
+  QColor guideFill = style::kBlock;
+  guideFill.setAlpha(28);
+  for (const auto& outline : guideOutlines_) {
+    QPolygonF poly;
+    for (const Vec2& q : outline) poly << view_.toScreen(q);
+    painter.setPen(QPen(style::kBlock.darker(120), 1.3, Qt::DashLine));
+    painter.setBrush(guideFill);
+    painter.drawPolygon(poly);
+  }
+  painter.setPen(QPen(style::kBlock.darker(140), 1.3));
+  painter.setBrush(Qt::white);
+  for (const Vec2& k : guidePoints_) painter.drawEllipse(view_.toScreen(k), 3.5, 3.5);
   painter.setBrush(Qt::NoBrush);
   const PatternDocument& doc = session_.document();
   draw.panels(doc, selection_);
   if (!mesh_.empty()) {
-    painter.setPen(QPen(QColor(60, 60, 60, 120), 0.6));
+    painter.setPen(QPen(QColor(60, 60, 60, 80), 0.5));
     for (const auto& t : mesh_) {
       const QPointF pts[3] = {view_.toScreen(t[0]), view_.toScreen(t[1]), view_.toScreen(t[2])};
       painter.drawPolygon(pts, 3);
     }
   }
+  draw.panelLabels(doc);
   draw.seams(doc, selection_);
   draw.handles(doc, selection_);
   tools_.at(toolKind_)->paintOverlay(painter, view_);

@@ -35,6 +35,7 @@ class PatternView : public QWidget {
   const ViewTransform& transform() const { return view_; }
   /// Extra points to draw beneath the panels and snap to (the basic-block overlay's key points).
   void setGuide(std::vector<std::vector<Vec2>> outlines, std::vector<Vec2> keyPoints);
+  const std::vector<Vec2>& guidePoints() const { return guidePoints_; }
   /// Triangles to draw over the panels (the mesh preview), empty to hide.
   void setMeshOverlay(std::vector<std::array<Vec2, 3>> triangles);
 

@@ -78,14 +78,15 @@ void SeamTool::paintOverlay(QPainter& painter, const ViewTransform& view) const 
   if (sideA_) {
     const Panel& panel = *doc().findPanel(sideA_->panel);
     lengthA = boundaryLength(panel, *sideA_);
-    draw.seamSide(sidePolyline(panel, *sideA_), colour, "A " + formatLength(lengthA), true);
+    draw.seamSide(sidePolyline(panel, *sideA_), colour, "A " + formatLength(lengthA), true,
+                  sideA_->direction == SeamDirection::Forward, 0.4);
   }
   if (const auto side = previewSide()) {
     const Panel& panel = *doc().findPanel(side->panel);
     const double length = boundaryLength(panel, *side);
     QString text = (sideA_ ? "B " : "A ") + formatLength(length);
     if (sideA_) text += " · Δ " + formatLength(std::abs(length - lengthA));
-    draw.seamSide(sidePolyline(panel, *side), colour, text, false);
+    draw.seamSide(sidePolyline(panel, *side), colour, text, false, side->direction == SeamDirection::Forward, 0.6);
   }
   painter.setPen(QPen(colour.darker(140), 1.5));
   painter.setBrush(Qt::white);

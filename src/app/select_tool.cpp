@@ -10,11 +10,17 @@ void SelectTool::press(const ToolEvent& e) {
   if (const auto handle = handleNear(doc(), e.raw, e.pickRadius_mm, sel.panel)) {
     sel = Selection{handle->panel, handle->segment, handle->control, -1};
     drag_ = Drag::Handle;
-  } else if (const auto edge = edgeNear(doc(), e.raw, e.pickRadius_mm); edge && edge->panel == sel.panel) {
-    sel = Selection{edge->panel, std::min(static_cast<int>(edge->at), static_cast<int>(doc().panels[edge->panel].outline.size()) - 1), -1, -1};
+    return startGesture();
+  }
+  const auto edge = edgeNear(doc(), e.raw, e.pickRadius_mm);
+  // A click on an edge counts as on its panel, so a panel can be picked by its outline too.
+  const int panel = edge ? edge->panel : panelContaining(doc(), e.raw);
+  if (edge && edge->panel == sel.panel) {
+    const int n = static_cast<int>(doc().panels[static_cast<std::size_t>(edge->panel)].outline.size());
+    sel = Selection{edge->panel, std::min(static_cast<int>(edge->at), n - 1), -1, -1};
   } else if (const int seam = seamNear(doc(), e.raw, e.pickRadius_mm); seam >= 0) {
     sel = Selection{-1, -1, -1, seam};
-  } else if (const int panel = panelContaining(doc(), e.raw); panel >= 0) {
+  } else if (panel >= 0) {
     sel = Selection{panel, -1, -1, -1};
     drag_ = Drag::Panel;
     grabbed_ = e.snapped;
@@ -22,6 +28,10 @@ void SelectTool::press(const ToolEvent& e) {
   } else {
     sel = Selection{};
   }
+  startGesture();
+}
+
+void SelectTool::startGesture() {
   if (drag_ != Drag::None) gesture_ = ctx_.session.beginGesture();
   ctx_.selectionChanged();
 }

@@ -19,6 +19,8 @@ class SelectTool : public PatternTool {
   QString hint() const override;
 
  private:
+  void startGesture();
+
   enum class Drag { None, Handle, Panel };
   Drag drag_ = Drag::None;
   int gesture_ = 0;

@@ -11,11 +11,13 @@ void ViewTransform::zoomAt(const QPointF& anchor, double factor) {
 }
 
 void ViewTransform::fit(const Vec2& lo, const Vec2& hi, const QRectF& viewport) {
-  const double margin = 0.08;
+  // Room at the sides for the seam labels that sit outside the panels, less above and below.
+  const double side = std::min(150.0, 0.2 * viewport.width()), top = std::min(50.0, 0.1 * viewport.height());
+  const QRectF inner = viewport.adjusted(side, top, -side, -top);
   const Vec2 size = (hi - lo).cwiseMax(Vec2(50, 50));
-  scale_ = std::clamp(std::min(viewport.width() / size.x(), viewport.height() / size.y()) * (1.0 - 2 * margin), 0.05, 50.0);
+  scale_ = std::clamp(std::min(inner.width() / size.x(), inner.height() / size.y()), 0.05, 50.0);
   const Vec2 centre = 0.5 * (lo + hi);
-  origin_ = QPointF(viewport.center().x() - centre.x() * scale_, viewport.center().y() + centre.y() * scale_);
+  origin_ = QPointF(inner.center().x() - centre.x() * scale_, inner.center().y() + centre.y() * scale_);
 }
 
 std::pair<Vec2, Vec2> ViewTransform::visibleBox(const QRectF& viewport) const {

@@ -8,8 +8,11 @@
 
 #include "log_dock.h"
 #include "main_window.h"
+#include "measurements_dock.h"
+#include "mesh_preview.h"
 #include "seams_dock.h"
 #include "seamster/io/pattern_json.h"
+#include "seamster/mesh/mesh_report.h"
 #include "seamster/pattern/panel_geometry.h"
 
 using namespace seamster;
@@ -80,7 +83,9 @@ class EditorTest : public QObject {
 
     // Select the first panel's right side, bend it into a cubic (Ctrl+Up) and drag a control point out.
     QTest::keyClick(&view, Qt::Key_V);
+    QCOMPARE(view.toolKind(), ToolKind::Select);
     click(Vec2(240, 165));  // selects the panel
+    QCOMPARE(view.selection().panel, 0);
     click(Vec2(240, 165));  // then its side
     QCOMPARE(view.selection().panel, 0);
     QCOMPARE(view.selection().segment, 1);
@@ -168,6 +173,56 @@ class EditorTest : public QObject {
     QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(0, 300)).toPoint());
     QCOMPARE(view.selection().panel, 0);
     saveScreenshot(*window_, "editor_skirt.png");
+  }
+
+  void meshPreviewShowsQualityAndSubdivides() {
+    QVERIFY(window_->openFile(MainWindow::defaultExamplePath()));
+    QVERIFY(session_->applyEdit(MovePanel{1, Vec2(640, 0)}));  // lay the back beside the front
+    window_->view().zoomToFit();
+    MeshPreview& preview = window_->meshPreview();
+    preview.show();
+    preview.raise();
+    QTest::mouseClick(&preview.showToggle(), Qt::LeftButton, {}, QPoint(8, preview.showToggle().height() / 2));
+    QVERIFY(preview.showToggle().isChecked());
+    const GarmentMesh coarse = preview.mesh();
+    QVERIFY(coarse.triangleCount() > 100);
+    for (const PanelReport& p : reportMesh(coarse).panels) QVERIFY2(p.quality.mean > 0.85, p.name.c_str());
+    saveScreenshot(*window_, "editor_mesh_preview.png");
+    const auto button = [&](const QString& text) {
+      for (QPushButton* b : preview.findChildren<QPushButton*>())
+        if (b->text() == text) return b;
+      return static_cast<QPushButton*>(nullptr);
+    };
+    QTest::mouseClick(button("Smooth"), Qt::LeftButton);
+    // Boundary vertices carry the seams: smoothing leaves them where they were.
+    for (const PanelMeshInfo& p : coarse.panels)
+      for (const BoundaryVertex& b : p.boundary)
+        QCOMPARE(preview.mesh().points[static_cast<std::size_t>(b.vertex)], coarse.points[static_cast<std::size_t>(b.vertex)]);
+    QTest::mouseClick(button(QString::fromUtf8("Subdivide 1→4")), Qt::LeftButton);
+    QCOMPARE(preview.mesh().triangleCount(), 4 * coarse.triangleCount());
+    for (const SeamMatch& m : preview.mesh().seams) QCOMPARE(m.sideA.size(), m.sideB.size());
+  }
+
+  void blockKeyPointsAreSnapTargets() {
+    session_->newDocument();
+    MeasurementsDock& dock = window_->measurementsDock();
+    dock.show();
+    dock.raise();
+    QTest::mouseClick(&dock.blockToggle(), Qt::LeftButton, {}, QPoint(8, dock.blockToggle().height() / 2));
+    PatternView& view = window_->view();
+    QVERIFY(!view.guidePoints().empty());
+    view.zoomToFit();
+    saveScreenshot(*window_, "editor_block_overlay.png");
+    // Draw a triangle whose first corner is clicked 1.5 mm off a key point: it lands on the point.
+    const Vec2 key = view.guidePoints().front();
+    QTest::keyClick(&view, Qt::Key_P);
+    for (const Vec2& offset : {Vec2(1.5, 1.0), Vec2(100, 0), Vec2(0, 100)})
+      QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(key + offset).toPoint());
+    QTest::keyClick(&view, Qt::Key_Return);
+    QCOMPARE(int(session_->document().panels.size()), 1);
+    bool onKey = false;
+    for (const Bezier& b : session_->document().panels[0].outline) onKey = onKey || b.start() == key;
+    QVERIFY(onKey);
   }
 
   void openingAnInvalidFileKeepsTheDocument() {
