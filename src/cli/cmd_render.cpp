@@ -1,0 +1,139 @@
+// seamster-cli render [GARMENT] [--body BODY] --out FILE.png: the shaded preview a designer shows,
+// rendered headless (docs/rendering.md).
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "args.h"
+#include "commands.h"
+#include "seamster/io/body_import.h"
+#include "seamster/io/pattern_json.h"
+#include "seamster/mesh/mesh_pattern.h"
+#include "seamster/render/garment_scene.h"
+#include "seamster/render/png_io.h"
+#include "seamster/render/render_scene.h"
+
+namespace seamster::cli {
+namespace {
+
+constexpr int kMaxSide = 4096;  // 4096² pixels at 2×2 supersampling already needs ~0.9 GB of samples
+
+const std::vector<OptionSpec> kRenderOptions = {
+    {"body", true, "body mesh (OBJ, FBX, glTF/GLB, PLY, STL) to dress"},
+    {"out", true, "PNG file to write (required)"},
+    {"view", true, "front | side | back | three-quarter (default front)"},
+    {"size", true, "picture size WxH in pixels (default 1000x1400)"},
+    {"supersampling", true, "samples per pixel along each axis, 1-4 (default 2)"},
+    {"edge-length", true, "mesh edge length in mm when GARMENT is a pattern (default 10)"},
+    {"wireframe", false, "draw the garment's mesh edges"},
+    {"orthographic", false, "orthographic instead of mild perspective"},
+};
+
+struct Size {
+  int width = 1000, height = 1400;
+};
+
+Size parseSize(const std::string& text) {
+  const std::size_t x = text.find('x');
+  Size size;
+  const auto whole = [](const std::string& part, int& out) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+    return ec == std::errc() && end == part.data() + part.size();
+  };
+  if (x == std::string::npos || !whole(text.substr(0, x), size.width) || !whole(text.substr(x + 1), size.height))
+    throw UsageError("--size expects WxH in pixels (e.g. 1000x1400), got '" + text + "'");
+  if (size.width < 1 || size.height < 1 || size.width > kMaxSide || size.height > kMaxSide)
+    throw UsageError("--size must be between 1x1 and " + std::to_string(kMaxSide) + "x" + std::to_string(kMaxSide) +
+                     ", got '" + text + "'");
+  return size;
+}
+
+void printDiagnostics(const Diagnostics& diagnostics, const std::string& file) {
+  for (const Diagnostic& d : diagnostics.items()) std::cerr << formatDiagnostic(d, file) << "\n";
+}
+
+/// A pattern document, meshed and with every panel at its placement (the garment laid out before sewing).
+bool loadPatternGarment(const std::string& file, double edgeLength_mm, RenderScene& scene) {
+  const PatternLoad load = loadPattern(file);
+  printDiagnostics(load.diagnostics, file);
+  if (!load.document) return false;
+  MeshOptions options;
+  options.edgeLength_mm = edgeLength_mm;
+  Diagnostics meshing;
+  const GarmentMesh garment = meshPattern(*load.document, options, &meshing);
+  printDiagnostics(meshing, file);
+  if (meshing.hasErrors()) return false;
+  setGarment(scene, garment, placedPanelPositions(garment, *load.document));
+  return true;
+}
+
+}  // namespace
+
+int runRender(const CommandArgs& argv) {
+  Args args(argv, kRenderOptions);
+  if (args.help()) {
+    std::cout << usageText("render", "[GARMENT] [--body BODY] --out FILE.png [options]",
+                           "Renders a shaded preview: the body in matte grey, garment panels in distinct colours,\n"
+                           "seams as thin dark lines. GARMENT is a pattern document (.json, meshed and shown with\n"
+                           "every panel at its placement). Give a garment, a body or both.",
+                           kRenderOptions);
+    return kExitOk;
+  }
+  if (args.positional().size() > 1) throw UsageError("render takes at most one garment file");
+  const std::optional<std::string> out = args.value("out");
+  if (!out || out->empty()) throw UsageError("render needs --out FILE.png");
+  const std::optional<std::string> bodyFile = args.value("body");
+  if (args.positional().empty() && !bodyFile) throw UsageError("render needs a garment file, --body BODY, or both");
+  const std::string viewName = args.valueOr("view", "front");
+  const std::optional<View> view = parseView(viewName);
+  if (!view) throw UsageError("--view must be front, side, back or three-quarter, got '" + viewName + "'");
+  const Size size = args.value("size") ? parseSize(*args.value("size")) : Size{};
+  RenderOptions options;
+  options.supersampling = args.integer("supersampling", 2);
+  if (options.supersampling < 1 || options.supersampling > 4) throw UsageError("--supersampling must be 1 to 4");
+  options.wireframe = args.flag("wireframe") ? Wireframe::Garment : Wireframe::None;
+  const double edgeLength = args.number("edge-length", 10.0);
+  if (!(edgeLength > 0.0)) throw UsageError("--edge-length must be positive");
+
+  RenderScene scene;
+  if (bodyFile) {
+    const BodyLoad body = loadBody(*bodyFile);
+    printDiagnostics(body.diagnostics, *bodyFile);
+    if (!body.body) return kExitInvalidInput;
+    scene.body = body.body->mesh;
+  }
+  if (!args.positional().empty()) {
+    const std::string& garment = args.positional().front();
+    if (std::filesystem::path(garment).extension() != ".json") {
+      std::cerr << "error: " << garment << ": unsupported garment format '"
+                << std::filesystem::path(garment).extension().string() << "': use a pattern document (.json)\n";
+      return kExitInvalidInput;
+    }
+    if (!loadPatternGarment(garment, edgeLength, scene)) return kExitInvalidInput;
+  }
+  const std::vector<Vec3> points = scenePoints(scene);
+  if (points.empty()) {
+    std::cerr << "error: nothing to render: the body and the garment are empty\n";
+    return kExitInvalidInput;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  Framing framing;
+  framing.orthographic = args.flag("orthographic");
+  const Camera camera = frameView(*view, points, size.width, size.height, framing);
+  const Image image = renderScene(scene, camera, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::string error;
+  if (!writePng(image, *out, error)) {
+    std::cerr << "error: " << *out << ": " << error << "\n";
+    return kExitInvalidInput;
+  }
+  std::printf("wrote %s: %dx%d, %s view, %d body + %d garment triangles, %zu seam lines, rendered in %.3f s\n",
+              out->c_str(), image.width, image.height, std::string(toString(*view)).c_str(),
+              scene.body.triangleCount(), scene.garment.triangleCount(), scene.seamLines.size(), seconds);
+  return kExitOk;
+}
+
+}  // namespace seamster::cli
