@@ -11,3 +11,9 @@ if(TARGET seamster_assetio)
     DEPS seamster::mesh seamster::assetio assimp::assimp
     LABELS mesh io)
 endif()
+
+if(TARGET seamster-cli)
+  add_test(NAME cli_mesh COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh.sh $<TARGET_FILE:seamster-cli>
+           ${PROJECT_SOURCE_DIR}/patterns ${PROJECT_SOURCE_DIR}/tests/data/invalid)
+  set_tests_properties(cli_mesh PROPERTIES LABELS "mesh;cli")
+endif()
