@@ -8,9 +8,12 @@
 
 #include "args.h"
 #include "commands.h"
+#include "seamster/core/units.h"
 #include "seamster/io/body_import.h"
-#include "seamster/io/pattern_json.h"
+#include "seamster/io/garment_import.h"
+#include "seamster/io/garmentcode.h"
 #include "seamster/mesh/mesh_pattern.h"
+#include "seamster/mesh/mesh_report.h"
 #include "seamster/render/garment_scene.h"
 #include "seamster/render/png_io.h"
 #include "seamster/render/render_scene.h"
@@ -54,9 +57,10 @@ void printDiagnostics(const Diagnostics& diagnostics, const std::string& file) {
   for (const Diagnostic& d : diagnostics.items()) std::cerr << formatDiagnostic(d, file) << "\n";
 }
 
-/// A pattern document, meshed and with every panel at its placement (the garment laid out before sewing).
+/// A pattern (Seamster or GarmentCode JSON), meshed and with every panel at its placement: the garment
+/// laid out around the body before sewing.
 bool loadPatternGarment(const std::string& file, double edgeLength_mm, RenderScene& scene) {
-  const PatternLoad load = loadPattern(file);
+  const PatternLoad load = loadAnyPattern(file);
   printDiagnostics(load.diagnostics, file);
   if (!load.document) return false;
   MeshOptions options;
@@ -65,7 +69,20 @@ bool loadPatternGarment(const std::string& file, double edgeLength_mm, RenderSce
   const GarmentMesh garment = meshPattern(*load.document, options, &meshing);
   printDiagnostics(meshing, file);
   if (meshing.hasErrors()) return false;
-  setGarment(scene, garment, placedPanelPositions(garment, *load.document));
+  std::vector<Vec3> positions = placedVertices(garment, *load.document);
+  for (Vec3& p : positions) p *= units::kMetresPerMillimetre;
+  setGarment(scene, garment, positions);
+  return true;
+}
+
+/// A garment mesh written by `seamster-cli mesh --export` or a sewing run (one mesh per panel, metres).
+bool loadGarmentMesh(const std::string& file, RenderScene& scene) {
+  GarmentImport load = importGarmentMesh(file);
+  printDiagnostics(load.diagnostics, file);
+  if (!load.garment) return false;
+  scene.garment = std::move(load.garment->mesh);
+  scene.garmentPanel = std::move(load.garment->panelOf);
+  scene.seamLines = sewnEdges(scene.garment, scene.garmentPanel);
   return true;
 }
 
@@ -76,8 +93,9 @@ int runRender(const CommandArgs& argv) {
   if (args.help()) {
     std::cout << usageText("render", "[GARMENT] [--body BODY] --out FILE.png [options]",
                            "Renders a shaded preview: the body in matte grey, garment panels in distinct colours,\n"
-                           "seams as thin dark lines. GARMENT is a pattern document (.json, meshed and shown with\n"
-                           "every panel at its placement). Give a garment, a body or both.",
+                           "seams as thin dark lines. GARMENT is a pattern (Seamster or GarmentCode .json, meshed\n"
+                           "and shown with every panel at its placement) or a garment mesh (.obj, .glb, .gltf; one\n"
+                           "mesh per panel, metres, as `mesh --export` writes). Give a garment, a body or both.",
                            kRenderOptions);
     return kExitOk;
   }
@@ -106,12 +124,9 @@ int runRender(const CommandArgs& argv) {
   }
   if (!args.positional().empty()) {
     const std::string& garment = args.positional().front();
-    if (std::filesystem::path(garment).extension() != ".json") {
-      std::cerr << "error: " << garment << ": unsupported garment format '"
-                << std::filesystem::path(garment).extension().string() << "': use a pattern document (.json)\n";
+    const bool isPattern = std::filesystem::path(garment).extension() == ".json";
+    if (!(isPattern ? loadPatternGarment(garment, edgeLength, scene) : loadGarmentMesh(garment, scene)))
       return kExitInvalidInput;
-    }
-    if (!loadPatternGarment(garment, edgeLength, scene)) return kExitInvalidInput;
   }
   const std::vector<Vec3> points = scenePoints(scene);
   if (points.empty()) {
