@@ -10,7 +10,7 @@
 #include "commands.h"
 #include "seamster/io/garment_export.h"
 #include "seamster/mesh/edge_flips.h"
-#include "seamster/io/pattern_json.h"
+#include "seamster/io/garmentcode.h"
 #include "seamster/mesh/mesh_pattern.h"
 #include "seamster/mesh/mesh_report.h"
 #include "seamster/mesh/smoothing.h"
@@ -85,7 +85,7 @@ int runMesh(const CommandArgs& argv) {
   };
   Args args(argv, specs);
   if (args.help()) {
-    std::cout << usageText("mesh", "PATTERN.json [OPTIONS]",
+    std::cout << usageText("mesh", "PATTERN.json [OPTIONS]   (a Seamster or GarmentCode pattern)",
                            "Triangulates every panel (constrained Delaunay refinement), gives both sides of every\n"
                            "seam the same vertex count and prints per panel the vertices, triangles and quality\n"
                            "(Q = mean 4*sqrt(3)*A/(a^2+b^2+c^2), min q, min angle) and per seam both lengths.\n"
@@ -108,7 +108,7 @@ int runMesh(const CommandArgs& argv) {
   }
 
   const std::string& file = args.positional().front();
-  const PatternLoad load = loadPattern(file);
+  const PatternLoad load = loadAnyPattern(file);  // Seamster's own format or GarmentCode
   for (const Diagnostic& d : load.diagnostics.items()) std::cerr << formatDiagnostic(d, file) << "\n";
   if (!load.document) return kExitInvalidInput;
   Diagnostics diag;

@@ -1,6 +1,6 @@
 seamster_test(NAME test_mesh
   SOURCES test_mesh_pattern.cpp test_mesh_hard_cases.cpp test_shortest_path.cpp test_subdivision.cpp
-          test_quality_smoothing.cpp test_cut_mesh.cpp
+          test_quality_smoothing.cpp test_cut_mesh.cpp test_mesh_garmentcode.cpp
   DEPS seamster::mesh seamster::io
   LABELS mesh)
 
