@@ -109,13 +109,14 @@ struct DistanceField::ExactQuery {
         const Vec3 e1 = (mesh.vertices[tri[(c + 1) % 3]] - mesh.vertices[tri[c]]).normalized();
         const Vec3 e2 = (mesh.vertices[tri[(c + 2) % 3]] - mesh.vertices[tri[c]]).normalized();
         vertexNormals[tri[c]] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
-        edgeSum[edgeKey(tri[c], tri[(c + 1) % 3])] += n;
+        // try_emplace with an explicit zero: a default-constructed Eigen vector is uninitialised.
+        edgeSum.try_emplace(edgeKey(tri[c], tri[(c + 1) % 3]), Vec3::Zero()).first->second += n;
       }
     }
     edgeNormals.resize(nt);
     for (std::size_t t = 0; t < nt; ++t)
       for (int c = 0; c < 3; ++c)
-        edgeNormals[t][c] = edgeSum[edgeKey(mesh.triangles[t][c], mesh.triangles[t][(c + 1) % 3])];
+        edgeNormals[t][c] = edgeSum.at(edgeKey(mesh.triangles[t][c], mesh.triangles[t][(c + 1) % 3]));
   }
 
   double distanceToTriangle(const Vec3& p, int t) const {
