@@ -122,7 +122,7 @@ int runMesh(const CommandArgs& argv) {
   }
   if (diag.hasErrors()) return kExitInvalidInput;
   if (scheme) {
-    mesh = subdivide(mesh, *scheme);
+    mesh = subdivide(mesh, *scheme, &*load.document);
     flipToDelaunay(mesh);
     smoothGarment(mesh, options.smoothLambda, options.smoothIterations);
   }

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include "seamster/pattern/panel_geometry.h"
+
 namespace seamster {
 namespace {
 
@@ -97,7 +99,7 @@ TriMesh subdivide(const TriMesh& mesh, SubdivisionScheme scheme) {
   return {std::move(r.points), std::move(r.triangles)};
 }
 
-GarmentMesh subdivide(const GarmentMesh& mesh, SubdivisionScheme scheme) {
+GarmentMesh subdivide(const GarmentMesh& mesh, SubdivisionScheme scheme, const PatternDocument* doc) {
   GarmentMesh out;
   out.seams = mesh.seams;
   // Old global index → new global index, and per panel the refinement (to find edge midpoints).
@@ -134,7 +136,9 @@ GarmentMesh subdivide(const GarmentMesh& mesh, SubdivisionScheme scheme) {
       if (to <= b.at) to += info.outlineSegments;
       double mid = 0.5 * (b.at + to);
       if (mid >= info.outlineSegments) mid -= info.outlineSegments;
-      fine.boundary.push_back({base + r.midpointOf(toLocal(b.vertex), toLocal(next.vertex)), mid});
+      const int m = r.midpointOf(toLocal(b.vertex), toLocal(next.vertex));
+      if (const Panel* panel = doc ? doc->findPanel(info.name) : nullptr) r.points[static_cast<std::size_t>(m)] = boundaryPoint(*panel, mid);
+      fine.boundary.push_back({base + m, mid});
     }
     for (const std::vector<int>& line : info.internalLines) {
       std::vector<int> chain;

@@ -94,6 +94,32 @@ TEST(Subdivision, BoundaryLinksStayOnStraightEdges) {
     EXPECT_LT((fine.points[static_cast<std::size_t>(b.vertex)] - boundaryPoint(doc.panels[0], b.at)).norm(), 1e-9);
 }
 
+TEST(Subdivision, NewBoundaryVerticesMoveOntoCurvedOutlines) {
+  // The skirt's hem is a cubic: chord midpoints lie inside it, the document puts them on it.
+  const PatternDocument doc = test::loadExample("skirt_two_panel.json");
+  MeshOptions options;
+  options.edgeLength_mm = 20.0;
+  const GarmentMesh coarse = meshPattern(doc, options);
+  for (SubdivisionScheme scheme : {SubdivisionScheme::EdgeSplit1to4, SubdivisionScheme::Hybrid1to6}) {
+    const GarmentMesh chords = subdivide(coarse, scheme);
+    const GarmentMesh curved = subdivide(coarse, scheme, &doc);
+    double chordOff = 0.0, curveOff = 0.0;
+    for (std::size_t p = 0; p < doc.panels.size(); ++p)
+      for (std::size_t i = 0; i < curved.panels[p].boundary.size(); ++i) {
+        const BoundaryVertex& b = curved.panels[p].boundary[i];
+        const Vec2 onCurve = boundaryPoint(doc.panels[p], b.at);
+        curveOff = std::max(curveOff, (curved.points[static_cast<std::size_t>(b.vertex)] - onCurve).norm());
+        chordOff = std::max(chordOff, (chords.points[static_cast<std::size_t>(b.vertex)] - onCurve).norm());
+      }
+    EXPECT_LT(curveOff, 1e-9);
+    EXPECT_GT(chordOff, 0.01);
+    for (const Triangle& t : curved.triangles)
+      EXPECT_GT(orient2d(curved.points[static_cast<std::size_t>(t[0])], curved.points[static_cast<std::size_t>(t[1])],
+                         curved.points[static_cast<std::size_t>(t[2])]), 0.0);
+    for (const SeamMatch& m : curved.seams) EXPECT_EQ(m.sideA.size(), m.sideB.size());
+  }
+}
+
 TEST(Subdivision, DoesNotRaiseQualityButSmoothingAfterwardsDoes) {
   // The thesis's observation (§3.6): 1→4 keeps triangle shapes (Q unchanged), smoothing afterwards helps.
   const GarmentMesh coarse = meshPattern(test::loadExample("skirt_two_panel.json"));

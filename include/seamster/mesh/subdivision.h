@@ -9,6 +9,7 @@
 
 #include "seamster/mesh/garment_mesh.h"
 #include "seamster/mesh/tri_mesh.h"
+#include "seamster/pattern/document.h"
 
 namespace seamster {
 
@@ -19,8 +20,10 @@ const char* toString(SubdivisionScheme scheme);
 std::optional<SubdivisionScheme> subdivisionSchemeFromString(const std::string& s);
 
 /// A finer mesh: old vertices keep their indices within their panel (each panel's vertices stay contiguous),
-/// new vertices follow them. New boundary vertices get the mean boundary position of their edge's ends.
-GarmentMesh subdivide(const GarmentMesh& mesh, SubdivisionScheme scheme);
+/// new vertices follow them. New boundary vertices get the mean boundary position of their edge's ends;
+/// given the document the mesh was made from, they are also moved onto the outline curve at that position
+/// (otherwise they stay on the straight edge).
+GarmentMesh subdivide(const GarmentMesh& mesh, SubdivisionScheme scheme, const PatternDocument* doc = nullptr);
 /// The same for a plain mesh: old vertices keep their indices, new ones are appended.
 TriMesh subdivide(const TriMesh& mesh, SubdivisionScheme scheme);
 
