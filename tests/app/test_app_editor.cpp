@@ -14,6 +14,7 @@
 #include "seamster/io/pattern_json.h"
 #include "seamster/mesh/mesh_report.h"
 #include "seamster/pattern/panel_geometry.h"
+#include "seamster/pattern/validation.h"
 
 using namespace seamster;
 using namespace seamster::app;
@@ -173,6 +174,51 @@ class EditorTest : public QObject {
     QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(0, 300)).toPoint());
     QCOMPARE(view.selection().panel, 0);
     saveScreenshot(*window_, "editor_skirt.png");
+  }
+
+  void panelMenuDartLineAndDeleteFromKeysAndClicks() {
+    QVERIFY(window_->openFile(MainWindow::defaultExamplePath()));
+    QVERIFY(session_->applyEdit(MovePanel{1, Vec2(640, 0)}));
+    PatternView& view = window_->view();
+    view.zoomToFit();
+    const PatternDocument laidOut = session_->document();
+    const double area = panelArea(laidOut.panels[0]);
+    const auto click = [&](const Vec2& mm) { QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(mm).toPoint()); };
+
+    click(Vec2(0, 300));
+    QCOMPARE(view.selection().panel, 0);
+    QTest::keyClick(&view, Qt::Key_BracketRight);  // rotate 15° clockwise about the panel's middle
+    QCOMPARE(panelArea(session_->document().panels[0]), area);
+    QVERIFY((session_->document().panels[0].outline[0].start() - laidOut.panels[0].outline[0].start()).norm() > 10);
+    QTest::keyClick(&view, Qt::Key_M, Qt::ControlModifier);  // mirror: still counter-clockwise, same area
+    QVERIFY(std::abs(panelArea(session_->document().panels[0]) - area) < 1e-6);
+    QVERIFY(!validateDocument(session_->document()).hasErrors());
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier);
+    QTest::keyClick(&view, Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(session_->document() == laidOut);
+
+    // A dart in the middle of the front waist, clicked with the dart tool.
+    QTest::keyClick(&view, Qt::Key_D);
+    click(boundaryPoint(laidOut.panels[0], 2.5));
+    QCOMPARE(int(session_->document().seams.size()), 3);
+    QCOMPARE(session_->document().seams[2].kind, SeamKind::Dart);
+    QVERIFY(panelArea(session_->document().panels[0]) < area - 0.4 * 30 * 100);  // about ½·30·100 mm² less
+    QVERIFY(!validateDocument(session_->document()).hasErrors());
+    QCOMPARE(view.selection().seam, 2);
+
+    // A fold line inside the back, with the line tool.
+    QTest::keyClick(&view, Qt::Key_L);
+    click(Vec2(640, 100));
+    click(Vec2(640, 500));
+    QCOMPARE(int(session_->document().panels[1].internalLines.size()), 1);
+    QCOMPARE(session_->document().panels[1].internalLines[0].curve.controls,
+             (std::vector<Vec2>{Vec2(640, 100), Vec2(640, 500)}));
+
+    // Delete removes the selected seam.
+    QTest::keyClick(&view, Qt::Key_V);
+    view.setSelection(Selection{-1, -1, -1, 2});
+    QTest::keyClick(&view, Qt::Key_Delete);
+    QCOMPARE(int(session_->document().seams.size()), 2);
   }
 
   void meshPreviewShowsQualityAndSubdivides() {
