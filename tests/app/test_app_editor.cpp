@@ -174,6 +174,13 @@ class EditorTest : public QObject {
     QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(0, 300)).toPoint());
     QCOMPARE(view.selection().panel, 0);
     saveScreenshot(*window_, "editor_skirt.png");
+    // Clicking a row of the seams dock selects that seam in the view (both sides drawn highlighted).
+    QTableWidget& table = window_->seamsDock().table();
+    QCOMPARE(table.rowCount(), 2);
+    const QRect cell = table.visualItemRect(table.item(1, 0));
+    QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
+    QCOMPARE(view.selection().seam, 1);
+    QCOMPARE(view.selection().panel, -1);
   }
 
   void panelMenuDartLineAndDeleteFromKeysAndClicks() {
