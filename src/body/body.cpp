@@ -36,7 +36,7 @@ const UnitInfo& info(LengthUnit unit) {
 
 std::string formatPoint(const Vec3& p) {
   char buffer[96];
-  std::snprintf(buffer, sizeof buffer, "(%.1f, %.1f, %.1f)", p.x(), p.y(), p.z());
+  std::snprintf(buffer, sizeof buffer, "(%.4g, %.4g, %.4g)", p.x(), p.y(), p.z());
   return buffer;
 }
 

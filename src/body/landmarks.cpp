@@ -137,12 +137,20 @@ std::optional<BodyLandmarks> findLandmarks(const TriMesh& body, Diagnostics& dia
     lm.crotch = Vec3(midX, lm.crotchHeight, torso ? loopCentroid(*torso).z() : 0.0);
   }
 
-  // Armpits: the highest section, above the hands, where an arm is still apart from the torso.
+  // Armpits: going up the arm from the fingertips (the first section beside the torso above the
+  // crotch), the last section where it is still apart from the torso. Going up rather than taking the
+  // highest separate section skips islands where a plane grazes the top of a shoulder.
+  Vec3 handEnd[2];  // lowest section of each arm: the fingertips, or the hand if it reaches lower
   for (int side : {+1, -1}) {
-    double highest = -1.0;
-    for (double level = lm.crotchHeight + 0.1 * H; level < 0.9 * H; level += step)
-      if (sideAt(level, side)) highest = level;
-    if (highest < 0) {
+    double level = lm.crotchHeight + 0.02 * H;
+    while (level < 0.9 * H && !sideAt(level, side)) level += step;
+    if (level < 0.9 * H) {
+      const std::vector<SectionLoop> loops = transverseSection(body, level);
+      handEnd[side > 0 ? 0 : 1] = loopCentroid(*sideLoop(loops, midX, side));
+    }
+    while (level < 0.9 * H && sideAt(level, side)) level += step;
+    const double highest = level - step;
+    if (level >= 0.9 * H || highest < lm.crotchHeight + 0.02 * H) {
       diag.error("", std::string("no ") + (side > 0 ? "left" : "right") +
                          " arm found apart from the torso (arms should hang away from the body, A- or T-pose)");
       return std::nullopt;
@@ -164,7 +172,9 @@ std::optional<BodyLandmarks> findLandmarks(const TriMesh& body, Diagnostics& dia
   // Girth levels (thesis §3.2): hips fullest above the crotch, bust fullest in the chest band below
   // the armpits, waist the smallest between them.
   const auto girth = [&](double h) { return torsoGirth(body, h, midX); };
-  lm.hipHeight = extremeHeight(lm.crotchHeight + 0.005 * H, lm.crotchHeight + 0.12 * H, step, +1, girth);
+  // The hip search starts 3 % of the height above the crotch: right at the crotch the section holds
+  // the tops of both thighs, whose hull is no hip girth.
+  lm.hipHeight = extremeHeight(lm.crotchHeight + 0.03 * H, lm.crotchHeight + 0.12 * H, step, +1, girth);
   lm.bustHeight = extremeHeight(armpitHeight - 0.1 * H, armpitHeight - 0.005 * H, step, +1, girth);
   {
     // Bust points: the most forward points of the bust section on each side of the mid line.
@@ -209,8 +219,6 @@ std::optional<BodyLandmarks> findLandmarks(const TriMesh& body, Diagnostics& dia
     const Vec3 outward(side * std::sin(M_PI / 6), std::cos(M_PI / 6), 0.0);
     double best = std::numeric_limits<double>::lowest();
     Vec3 shoulder = armpit;
-    Vec3 fingertip = armpit;
-    double farthest = 0.0;
     for (const Vec3& p : body.vertices) {
       if (side * (p.x() - armpit.x()) < 0) continue;
       if (p.y() > armpit.y() && p.y() < lm.neckBaseHeight) {
@@ -221,15 +229,7 @@ std::optional<BodyLandmarks> findLandmarks(const TriMesh& body, Diagnostics& dia
         }
       }
     }
-    for (const Vec3& p : body.vertices) {
-      // The hand hangs beside the torso, above the crotch (further out below it are the feet).
-      if (side * (p.x() - armpit.x()) < 0 || p.y() > armpit.y() || p.y() < lm.crotchHeight) continue;
-      const double d = (p - shoulder).norm();
-      if (d > farthest) {
-        farthest = d;
-        fingertip = p;
-      }
-    }
+    const Vec3 fingertip = handEnd[side > 0 ? 0 : 1];
     Vec3 wrist = fingertip, direction = Vec3::UnitY();
     if (!findWrist(body, shoulder, fingertip, wrist, direction)) {
       diag.error("", "no wrist found along the arm");

@@ -22,5 +22,6 @@ int runRender(const CommandArgs& args);
 int runMannequin(const CommandArgs& args);
 int runBlock(const CommandArgs& args);
 int runImport(const CommandArgs& args);
+int runMeasure(const CommandArgs& args);
 
 }  // namespace seamster::cli
