@@ -22,11 +22,12 @@ Fabric make(const char* name, double gsm, double stretch, double shear, double b
 
 const std::vector<Fabric>& fabricPresets() {
   static const std::vector<Fabric> presets = {
-      make("cotton-shirting", 120.0, 3000.0, 300.0, 2e-6, 0.02, 0.25, 0.3),
-      make("denim", 400.0, 12000.0, 900.0, 3e-5, 0.03, 0.8, 0.4),
-      make("silk", 60.0, 1500.0, 80.0, 3e-7, 0.02, 0.12, 0.2),
-      make("wool-suiting", 250.0, 4000.0, 250.0, 8e-6, 0.04, 0.5, 0.35),
-      make("jersey", 180.0, 400.0, 60.0, 1e-6, 0.05, 0.6, 0.45),
+      //   name             g/m²   stretch N/m  shear N/m  bending N·m  damping  mm    friction
+      make("cotton-shirting", 120.0, 3000.0, 100.0, 2e-6, 0.02, 0.25, 0.3),
+      make("denim", 400.0, 12000.0, 400.0, 3e-5, 0.03, 0.8, 0.4),
+      make("silk", 60.0, 1500.0, 40.0, 5e-7, 0.02, 0.12, 0.2),
+      make("wool-suiting", 250.0, 4000.0, 90.0, 8e-6, 0.04, 0.5, 0.35),
+      make("jersey", 180.0, 400.0, 40.0, 1e-6, 0.05, 0.6, 0.45),
   };
   return presets;
 }

@@ -28,6 +28,16 @@ Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+// Barycentric coordinates of q (a point of triangle a, b, c); equal thirds for a degenerate triangle.
+Vec3 barycentric(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 v0 = b - a, v1 = c - a, v2 = q - a;
+  const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+  const double denom = d00 * d11 - d01 * d01;
+  if (!(std::abs(denom) > 1e-30)) return Vec3::Constant(1.0 / 3.0);
+  const double y = (d11 * d20 - d01 * d21) / denom, z = (d00 * d21 - d01 * d20) / denom;
+  return Vec3(1.0 - y - z, y, z);
+}
+
 }  // namespace
 
 SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
@@ -43,7 +53,7 @@ SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
   for (int i = 0; i < model.springs.structuralEnd; ++i) edge += model.springs.params[i].rest;
   edge = model.springs.structuralEnd > 0 ? edge / model.springs.structuralEnd : thickness_;
   cell_ = std::max(edge, 2.0 * thickness_);
-  correction_.assign(static_cast<size_t>(model.vertexCount()), Vec3::Zero());
+  contacts_.assign(static_cast<size_t>(model.vertexCount()), {});
   partners_.assign(static_cast<size_t>(model.vertexCount()), {});
   for (const SeamPair& p : model.seamPairs) {
     partners_[p.a].push_back(p.b);
@@ -70,9 +80,11 @@ int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool
   }
   std::sort(entries_.begin(), entries_.end());
   const int nv = static_cast<int>(state.x.size());
+  // Detection in parallel, one contact list per vertex; the response after, in vertex order, so it is
+  // deterministic and every push on a vertex has its reaction on the triangle (momentum is conserved).
   pool.parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
-      correction_[v].setZero();
+      contacts_[v].clear();
       const Vec3& p = state.x[v];
       const std::int64_t key = cellKey(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()));
       auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(key, -1));
@@ -89,24 +101,37 @@ int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool
         const Vec3& b = state.x[tri[1]];
         const Vec3& c = state.x[tri[2]];
         const Vec3 q = closestOnTriangle(p, a, b, c);
-        const Vec3 away = p - q;
-        const double d = away.norm();
-        if (d >= thickness_) continue;
-        Vec3 dir = d > 1e-9 ? Vec3(away / d) : Vec3((b - a).cross(c - a).normalized());
-        if (!dir.allFinite()) continue;
-        correction_[v] += 0.5 * (thickness_ - d) * dir;
+        const double d = (p - q).norm();
+        if (d < thickness_) contacts_[v].push_back(it->second);
       }
     }
   });
   int pushed = 0;
   for (int v = 0; v < nv; ++v) {
-    const double len = correction_[v].norm();
-    if (len <= 0.0) continue;
-    ++pushed;
-    const Vec3 dir = correction_[v] / len;
-    state.x[v] += correction_[v];
-    const double approach = state.v[v].dot(dir);
-    if (approach < 0.0) state.v[v] -= approach * dir;
+    for (int t : contacts_[v]) {
+      const Triangle& tri = triangles_[t];
+      const Vec3& a = state.x[tri[0]];
+      const Vec3& b = state.x[tri[1]];
+      const Vec3& c = state.x[tri[2]];
+      const Vec3 q = closestOnTriangle(state.x[v], a, b, c);
+      const Vec3 away = state.x[v] - q;
+      const double d = away.norm();
+      if (d >= thickness_) continue;  // an earlier push this pass already separated them
+      const Vec3 normal = (b - a).cross(c - a);
+      const Vec3 dir = d > 1e-9 ? Vec3(away / d) : Vec3(normal.normalized());
+      if (!dir.allFinite()) continue;
+      const Vec3 w = barycentric(q, a, b, c);
+      const double push = 0.5 * (thickness_ - d);
+      state.x[v] += push * dir;
+      for (int k = 0; k < 3; ++k) state.x[tri[k]] -= push * w[k] * dir;
+      const Vec3 relative = state.v[v] - (w[0] * state.v[tri[0]] + w[1] * state.v[tri[1]] + w[2] * state.v[tri[2]]);
+      const double approach = relative.dot(dir);
+      if (approach < 0.0) {
+        state.v[v] -= 0.5 * approach * dir;
+        for (int k = 0; k < 3; ++k) state.v[tri[k]] += 0.5 * approach * w[k] * dir;
+      }
+      ++pushed;
+    }
   }
   return pushed;
 }

@@ -1,8 +1,9 @@
 // Cloth–cloth proximity (thesis §3.5: all panels form one mesh, so panel–panel contact is self-collision).
 // Vertex–triangle pairs closer than the cloth thickness are found through a uniform spatial hash of the
-// triangles and pushed apart: each vertex moves half the missing thickness away from the triangle and
-// loses its approaching velocity (Bridson, Fedkiw & Anderson 2002 §6, as a position-level repulsion);
-// the triangle's own vertices get the other half through their own queries. Only panel pairs listed as
+// triangles and pushed apart: the vertex moves half the missing thickness away from the triangle, the
+// triangle's vertices the other half (weighted by the closest point's barycentric coordinates), and their
+// approaching relative velocity is removed the same way (Bridson, Fedkiw & Anderson 2002 §6, as a
+// position-level repulsion that conserves momentum). Only panel pairs listed as
 // able to touch are tested, and no vertex is pushed from a triangle it belongs to, is welded to or is to
 // be sewn to (its seam partners must be free to close the gap).
 #pragma once
@@ -32,7 +33,7 @@ class SelfCollision {
   double thickness_ = 0.0;
   double cell_ = 0.0;
   std::vector<std::pair<std::int64_t, int>> entries_;  ///< (cell, triangle), sorted
-  std::vector<Vec3> correction_;
+  std::vector<std::vector<int>> contacts_;  ///< #V triangles each vertex is too close to
   std::vector<std::vector<int>> partners_;  ///< #V the vertices each vertex is sewn to
 };
 

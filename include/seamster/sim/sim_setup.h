@@ -24,7 +24,8 @@ struct IntegratorSettings {
   double frameTime = 1.0 / 30.0;  ///< s; one frame of the series and of the settle test
   int substeps = 2;               ///< time steps per frame (implicit Euler) or XPBD substeps per frame
   int iterations = 200;           ///< CG iteration cap (implicit Euler) or constraint sweeps per substep (XPBD)
-  double tolerance = 1e-5;        ///< CG relative residual ‖r‖/‖b‖ (implicit Euler only)
+  double tolerance = 1e-7;        ///< CG relative residual (implicit Euler only); looser leaks momentum
+                                  ///< into stressed, static cloth (measured: a 40 % seam mismatch drifts at 1e-5)
   double airDrag = 0.2;           ///< 1/s, drag on every mass point's absolute velocity (still air)
   int maxRetries = 6;             ///< halvings of the time step tried after a blow-up before failing
 };
@@ -99,7 +100,7 @@ struct SimSetup {
   int vertexCount() const { return static_cast<int>(positions.size()); }
 };
 
-/// The knobs each method is meant to run with: implicit Euler 2 steps per frame and CG to 1e-5; XPBD 20
+/// The knobs each method is meant to run with: implicit Euler 2 steps per frame and CG to 1e-7; XPBD 20
 /// substeps of one sweep each.
 IntegratorSettings defaultIntegratorSettings(IntegratorKind kind);
 

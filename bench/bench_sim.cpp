@@ -1,0 +1,39 @@
+// Speed of the solver: the thesis's ten-panel skirt (about 3,700 vertices at 14 mm edges; thesis: 3,748)
+// sewn onto the body for 1000 frames of 1/30 s, one thread. The thesis needed 5–30 minutes for 1000 frames.
+#include <benchmark/benchmark.h>
+
+#include "bench_sim_scene.h"
+#include "seamster/sim/solver.h"
+
+namespace {
+
+using namespace seamster;
+
+void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps) {
+  sim::SimSetup setup = bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true);
+  setup.integrator = sim::defaultIntegratorSettings(kind);
+  setup.integrator.substeps = substeps;
+  setup.stop.maxFrames = 1000;
+  setup.stop.settleFraction = 0.0;  // run all 1000 frames
+  for (auto _ : state) {
+    sim::Solver solver(setup);
+    const sim::FramePtr f = solver.run();
+    state.counters["vertices"] = setup.vertexCount();
+    state.counters["frames"] = f->frame;
+    state.counters["seam_gap_max_mm"] = f->measures.seamGapMax * 1e3;
+  }
+}
+
+void BM_TenPanelSkirt1000FramesXpbd(benchmark::State& state) {
+  runSkirt(state, sim::IntegratorKind::Xpbd, static_cast<int>(state.range(0)));
+}
+void BM_TenPanelSkirt1000FramesImplicitEuler(benchmark::State& state) {
+  runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)));
+}
+
+BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Arg(10)->Arg(20)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
