@@ -57,5 +57,19 @@ TEST(MeasurementsJson, UnknownKeysWarn) {
   EXPECT_EQ(diag.items()[0].location, "/measurements_mm/shoe_size");
 }
 
+TEST(MeasurementsJson, ReportHasUnitSizesLevelsAndLandmarks) {
+  BodyMeasurement m;
+  m.sizes = sample();
+  m.landmarks.wristLeft = Vec3(0.5431, 1.0197, 0.0277);
+  const std::string report = serializeMeasurementReport(m, LengthUnit::Decimetre, true);
+  for (const char* key : {"\"unit\": \"dm\"", "\"unit_detected\": true", "\"measurements_mm\"", "\"levels_mm\"",
+                          "\"landmarks_mm\"", "\"wrist_left\"", "543.1", "\"neck_base_girth\": 390.0"})
+    EXPECT_NE(report.find(key), std::string::npos) << key;
+  Diagnostics diag;
+  const std::optional<Measurements> back = parseMeasurements(report, diag);  // a report is a measurements file
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(*back, sample());
+}
+
 }  // namespace
 }  // namespace seamster
