@@ -173,6 +173,13 @@ TEST(RenderScene, SeamsShowOnTheSurfaceAndHideBehindIt) {
 
   scene.seamLines = {{Vec3(-0.2, 0.1, -0.05), Vec3(0.2, 0.1, -0.05)}};  // 5 cm behind it
   EXPECT_EQ(renderScene(scene, camera, options), plain);
+
+  // A line reaching a kilometre past the picture on both sides is drawn where it crosses the picture.
+  scene.seamLines = {{Vec3(-1000.0, -0.1, 0.0), Vec3(1000.0, -0.1, 0.0)}};
+  const Image crossing = renderScene(scene, camera, options);
+  const int row = static_cast<int>(camera.project(Vec3(0.0, -0.1, 0.0)).y());
+  for (int x = 0; x < crossing.width; ++x)
+    ASSERT_LT(colourDistanceSq(crossing.at(x, row), options.seamColour), 60 * 60) << "column " << x;
 }
 
 TEST(RenderScene, WireframeDarkensTheGarmentEdgesOnly) {
