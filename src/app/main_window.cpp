@@ -58,12 +58,6 @@ MainWindow::MainWindow(DocumentSession& session, QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
-QAction* MainWindow::toolAction(ToolKind kind) const {
-  for (QAction* a : tools_->actions())
-    if (a->data().toInt() == static_cast<int>(kind)) return a;
-  return nullptr;
-}
-
 void MainWindow::buildDocks() {
   properties_ = new PropertiesDock(session_, *view_, this);
   seams_ = new SeamsDock(session_, *view_, this);

@@ -31,8 +31,6 @@ class MainWindow : public QMainWindow {
   LogDock& logDock() { return *log_; }
   MeshPreview& meshPreview() { return *mesh_; }
   MeasurementsDock& measurementsDock() { return *measurements_; }
-  /// The action for a tool, e.g. to trigger it from a test like a toolbar click.
-  QAction* toolAction(ToolKind kind) const;
 
   /// Opens a file; on failure shows the validator's messages and keeps the current document.
   bool openFile(const QString& path);

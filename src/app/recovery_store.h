@@ -28,8 +28,6 @@ class RecoveryStore {
   explicit RecoveryStore(QString folder = {});
   ~RecoveryStore();
 
-  QString folder() const { return folder_; }
-
   /// Writes this session's recovery copy; returns an empty string or what went wrong.
   QString write(const PatternDocument& doc, const QString& sourcePath);
   /// Removes this session's recovery copy (after a save, or when the changes are gone).
