@@ -327,12 +327,14 @@ double DistanceField::interpolate(const Vec3& p, Vec3* grad) const {
 }
 
 double DistanceField::distance(const Vec3& p) const {
+  if (!p.allFinite()) return std::numeric_limits<double>::quiet_NaN();  // a diverged particle stays visible
   const Vec3 far = origin_ + cell_ * (counts_ - Eigen::Vector3i::Ones()).cast<double>();
   const Vec3 q = p.cwiseMax(origin_).cwiseMin(far);
   return interpolate(q, nullptr) + (p - q).norm();
 }
 
 Vec3 DistanceField::gradient(const Vec3& p) const {
+  if (!p.allFinite()) return Vec3::UnitY();
   const Vec3 far = origin_ + cell_ * (counts_ - Eigen::Vector3i::Ones()).cast<double>();
   const Vec3 q = p.cwiseMax(origin_).cwiseMin(far);
   Vec3 g;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "body/body_data.h"
@@ -124,6 +125,17 @@ TEST(DistanceField, OutsideTheGridStaysPositiveAndSensible) {
       EXPECT_GT(field.gradient(p).dot(dir), 0.5);
     }
   }
+}
+
+TEST(DistanceField, NonFinitePointsGiveNaNNotACrash) {
+  const DistanceField field = DistanceField::build(test::icosphere(0.5, 2), 0.05);
+  const Vec3 bad(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_TRUE(std::isnan(field.distance(bad)));
+  EXPECT_TRUE(std::isnan(field.distance(Vec3(std::numeric_limits<double>::infinity(), 0, 0))));
+  EXPECT_NEAR(field.gradient(bad).norm(), 1.0, 1e-12);
+  // Exactly on a node, on the surface and at the grid's corner.
+  EXPECT_NEAR(field.distance(field.origin()), field.exactDistance(field.origin()), 1e-6);
+  EXPECT_NEAR(field.distance(Vec3(0.5, 0, 0)), 0.0, 0.003);
 }
 
 TEST(DistanceField, RejectsEmptyMeshAndNegativeCell) {

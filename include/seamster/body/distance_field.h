@@ -27,7 +27,7 @@ class DistanceField {
   static DistanceField build(const TriMesh& body, double cellSize = 0.0);
 
   /// Signed distance in metres, negative inside; trilinear inside the grid, distance to the grid's
-  /// box plus the boundary value outside it.
+  /// box plus the boundary value outside it. NaN for a non-finite point.
   double distance(const Vec3& p) const;
   /// Unit outward direction (the normalised gradient of the interpolated field).
   Vec3 gradient(const Vec3& p) const;
