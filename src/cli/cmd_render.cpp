@@ -111,7 +111,7 @@ int runRender(const CommandArgs& argv) {
   RenderOptions options;
   options.supersampling = args.integer("supersampling", 2);
   if (options.supersampling < 1 || options.supersampling > 4) throw UsageError("--supersampling must be 1 to 4");
-  options.wireframe = args.flag("wireframe") ? Wireframe::Garment : Wireframe::None;
+  options.wireframe = args.flag("wireframe");
   const double edgeLength = args.number("edge-length", 10.0);
   if (!(edgeLength > 0.0)) throw UsageError("--edge-length must be positive");
 

@@ -84,9 +84,7 @@ Image renderScene(const RenderScene& scene, const Camera& camera, const RenderOp
   if (garmentValid) rasteriseMesh(buffer, camera, scene.garment, garmentMaterials(scene), Faces::BothSides);
 
   const double tolerance = options.seamDepthTolerance_m;
-  if (options.wireframe == Wireframe::All && validIndices(scene.body))
-    drawWireframe(buffer, camera, scene.body, options.wireWidth_px * ss, tolerance);
-  if (options.wireframe != Wireframe::None && garmentValid)
+  if (options.wireframe && garmentValid)
     drawWireframe(buffer, camera, scene.garment, options.wireWidth_px * ss, tolerance);
   for (const std::vector<Vec3>& line : scene.seamLines)
     drawPolyline(buffer, camera, line, options.seamWidth_px * ss, tolerance, Overlay::Seam);

@@ -189,7 +189,7 @@ TEST(RenderScene, WireframeDarkensTheGarmentEdgesOnly) {
   const Camera camera = frameView(View::Front, scene.garment.vertices, 120, 120);
   RenderOptions options = flatBackdrop();
   const Image plain = renderScene(scene, camera, options);
-  options.wireframe = Wireframe::Garment;
+  options.wireframe = true;
   const Image wired = renderScene(scene, camera, options);
   // Along a row through the diagonal edge the wired picture is darker; away from every edge it is unchanged.
   const int row = static_cast<int>(camera.project(Vec3(0.1, 0.1, 0.0)).y());

@@ -18,6 +18,6 @@ void setGarment(RenderScene& scene, const GarmentMesh& garment, const std::vecto
 /// file): every panel-boundary edge whose two ends lie within `tolerance_m` of the ends of a boundary edge
 /// of another panel, once per sewn pair, as two-point polylines. Panels laid out flat have none.
 std::vector<std::vector<Vec3>> sewnEdges(const TriMesh& garment, const std::vector<int>& panelOf,
-                                         double tolerance_m = 0.002);
+                                         double tolerance_m = 0.006);
 
 }  // namespace seamster

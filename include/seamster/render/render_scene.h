@@ -19,11 +19,9 @@ struct RenderScene {
   std::vector<std::vector<Vec3>> seamLines;    ///< polylines drawn over the surfaces, depth tested
 };
 
-enum class Wireframe { None, Garment, All };
-
 struct RenderOptions {
   int supersampling = 2;        ///< samples per pixel along each axis (2: 2×2 box-filtered antialiasing)
-  Wireframe wireframe = Wireframe::None;
+  bool wireframe = false;       ///< draw the garment's mesh edges, darkened, over its panels
   double seamWidth_px = 1.6;    ///< seam line width in output pixels
   double wireWidth_px = 1.0;
   /// How far behind the visible surface a seam point may lie and still be drawn, metres: seams lie on the
