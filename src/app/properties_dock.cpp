@@ -40,6 +40,7 @@ PropertiesDock::PropertiesDock(DocumentSession& session, PatternView& view, QWid
   auto* panelBox = new QGroupBox(tr("Panel"), body);
   auto* form = new QFormLayout(panelBox);
   name_ = new QLineEdit(panelBox);
+  name_->setObjectName("panelName");
   fabric_ = new QComboBox(panelBox);
   hasGrain_ = new QCheckBox(tr("grain line"), panelBox);
   grainAngle_ = new QDoubleSpinBox(panelBox);

@@ -2,6 +2,7 @@
 // panels, bend and drag a side, pick a seam between the panels; then everything is undone back to the
 // empty document and redone, the document compared with the recorded state at every step; then saved,
 // reopened and compared. Screenshots of the editor go to the build folder.
+#include <QLineEdit>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -181,6 +182,18 @@ class EditorTest : public QObject {
     QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(view.selection().seam, 1);
     QCOMPARE(view.selection().panel, -1);
+
+    // Renaming the front in the properties dock renames it in its seams too, as one undo step.
+    QTest::mouseClick(&view, Qt::LeftButton, {}, view.screenPoint(Vec2(0, 300)).toPoint());
+    auto* name = window_->findChild<QLineEdit*>("panelName");
+    QVERIFY(name && name->text() == "front");
+    name->setFocus();
+    name->selectAll();
+    QTest::keyClicks(name, "front skirt");
+    QTest::keyClick(name, Qt::Key_Return);
+    QCOMPARE(session_->document().panels[0].name, std::string("front skirt"));
+    QCOMPARE(session_->document().seams[0].a.panel, std::string("front skirt"));
+    QVERIFY(!validateDocument(session_->document()).hasErrors());
   }
 
   void panelMenuDartLineAndDeleteFromKeysAndClicks() {
