@@ -26,6 +26,8 @@ expect 1 "unsupported garment format" "$tmp/garment.txt" --out "$tmp/a.png"
 expect 1 "missing body file" "$skirt" --body "$tmp/nope.obj" --out "$tmp/a.png"
 expect 1 "unsupported body format" --body "$tmp/garment.txt" --out "$tmp/a.png"
 expect 1 "unwritable output" "$skirt" --out "$tmp/no/such/dir/a.png"
+echo "glTF but not really" >"$tmp/garbage.glb"
+expect 1 "unreadable garment mesh" "$tmp/garbage.glb" --out "$tmp/a.png"
 expect 2 "size 0x0" "$skirt" --out "$tmp/a.png" --size 0x0
 expect 2 "size without x" "$skirt" --out "$tmp/a.png" --size 640
 expect 2 "size not a number" "$skirt" --out "$tmp/a.png" --size axb
@@ -40,6 +42,10 @@ expect 2 "supersampling out of range" "$skirt" --out "$tmp/a.png" --supersamplin
 expect 0 "skirt alone" "$skirt" --out "$tmp/skirt.png" --size 64x96 --view three-quarter --wireframe
 head -c 8 "$tmp/skirt.png" | od -An -c | grep -q "P   N   G" || { echo "FAIL: skirt.png is not a PNG"; fail=1; }
 grep -q "64x96, three-quarter view" "$tmp/out" || { echo "FAIL: summary line"; cat "$tmp/out"; fail=1; }
+# A garment mesh exported by `mesh --out` renders too (one mesh per panel).
+"$cli" mesh "$skirt" --edge-length 30 --out "$tmp/skirt.glb" >/dev/null || { echo "FAIL: mesh export"; fail=1; }
+expect 0 "exported garment mesh" "$tmp/skirt.glb" --out "$tmp/glb.png" --size 40x60
+[ -s "$tmp/glb.png" ] || { echo "FAIL: glb.png not written"; fail=1; }
 body=$shared/bodies/garmentcode/mean_all.obj
 if [ -f "$body" ]; then
   expect 0 "skirt on the body" "$skirt" --body "$body" --out "$tmp/dressed.png" --size 50x70 --view side
