@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "mannequin_mesher.h"
@@ -75,24 +76,30 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
                 neckBase,
                 neckTop};
 
-  // Neck and head: the head's top is the body's height. The neck above its base is a little thinner
-  // than the base section, so that the blend does not thicken the neck base girth.
-  const Vec3 headCentre(0.0, y.head_top - 105.0, 5.0);
-  body.limbs.push_back({Vec3(0.0, y.nape - 20.0, neckBase.centre_z), Vec3(0.0, headCentre.y() - 40.0, -0.1 * neckR),
-                        0.8 * neckR, 0.78 * neckR});
-  body.blobs.push_back({headCentre, Vec3(74.0, 105.0, 92.0)});
+  // Neck and head: the head's top is the body's height. The neck is a cylinder of the neck-base radius
+  // rising from the shoulder slope, so the neck base is where the slope meets a neck of steady width.
+  // The head fills 3/4 of what the height leaves above the nape (at most a 200 mm tall head), so the
+  // neck keeps a visible length at every size.
+  const double headHalfHeight = std::min(100.0, 0.375 * (y.head_top - y.nape));
+  const double headScale = headHalfHeight / 100.0;
+  const Vec3 headCentre(0.0, y.head_top - headHalfHeight, 5.0);
+  body.limbs.push_back({Vec3(0.0, y.nape - 20.0, neckBase.centre_z), Vec3(0.0, headCentre.y() - 0.4 * headHalfHeight, -0.1 * neckR),
+                        neckR, 0.95 * neckR});
+  body.blobs.push_back({headCentre, Vec3(72.0 * std::sqrt(headScale), headHalfHeight, 90.0 * std::sqrt(headScale))});
 
   // Arms in A-pose, 45° from vertical, from the shoulder joint over the elbow to the wrist; the arm length
   // runs from the shoulder point, so the joint sits an upper-arm radius in from it.
   const double upperR = p.top_arm_girth / (2 * kPi), wristR = p.wrist_girth / (2 * kPi);
   for (double side : {1.0, -1.0}) {
     const Vec3 dir(side * std::sin(kPi / 4), -std::cos(kPi / 4), 0.0);
-    const Vec3 joint(side * (shoulderHalf - upperR), y.shoulder - 0.6 * upperR, -10.0);
+    // The top of the upper arm stays under the shoulder slope: no section above the armpit cuts it apart.
+    const Vec3 joint(side * (shoulderHalf - upperR), y.shoulder - upperR - 5.0, -10.0);
     const Vec3 elbow = joint + 0.45 * d.arm_length * dir;
     const Vec3 wrist = joint + d.arm_length * dir;
     body.limbs.push_back({joint, elbow, upperR, 0.8 * upperR});
     body.limbs.push_back({elbow, wrist, 0.8 * upperR, wristR});
-    body.limbs.push_back({wrist, wrist + 150.0 * dir, 1.1 * wristR, 0.8 * wristR});  // a mitten hand
+    // A mitten hand, wider than the wrist all along so that the wrist stays the arm's narrowest section.
+    body.limbs.push_back({wrist + 0.8 * wristR * dir, wrist + 140.0 * dir, 1.25 * wristR, 1.1 * wristR});
   }
 
   // Legs: thighs cut flat inside the torso, deeper than wide, and apart enough at the top that the
@@ -115,29 +122,33 @@ BodyShape buildShape(const Measurements& d, const BodyProportions& p) {
   return body;
 }
 
-bool withinTolerance(const Measurements& want, const Measurements& got, double tol) {
+// The largest relative difference between wanted and measured sizes.
+double worstError(const Measurements& want, const Measurements& got) {
   const double pairs[][2] = {{want.bust_girth, got.bust_girth},         {want.waist_girth, got.waist_girth},
                              {want.hip_girth, got.hip_girth},           {want.neck_base_girth, got.neck_base_girth},
                              {want.back_waist_length, got.back_waist_length},
                              {want.inside_leg_length, got.inside_leg_length},
                              {want.arm_length, got.arm_length},         {want.height, got.height}};
-  for (const auto& p : pairs)
-    if (std::abs(p[1] - p[0]) > tol * p[0]) return false;
-  return true;
+  double worst = 0.0;
+  for (const auto& p : pairs) worst = std::max(worst, std::abs(p[1] - p[0]) / p[0]);
+  return worst;
 }
 
-// One fixed-point step: girths scale by wanted/measured, lengths shift by wanted − measured.
+// One damped fixed-point step: girths scale by (wanted/measured)^ω, lengths shift by ω·(wanted − measured).
+// ω < 1 because the neck base and the nape move a little with the sizes around them (the shoulder slope
+// depends on the neck girth), which an undamped step overshoots.
 Measurements corrected(const Measurements& design, const Measurements& want, const Measurements& got) {
+  constexpr double omega = 0.7;
   Measurements d = design;
-  auto ratio = [](double w, double g) { return g > 0.0 ? w / g : 1.0; };
+  auto ratio = [](double w, double g) { return g > 0.0 ? std::pow(w / g, omega) : 1.0; };
   d.bust_girth *= ratio(want.bust_girth, got.bust_girth);
   d.waist_girth *= ratio(want.waist_girth, got.waist_girth);
   d.hip_girth *= ratio(want.hip_girth, got.hip_girth);
   d.neck_base_girth *= ratio(want.neck_base_girth, got.neck_base_girth);
-  d.back_waist_length += want.back_waist_length - got.back_waist_length;
-  d.inside_leg_length += want.inside_leg_length - got.inside_leg_length;
-  d.arm_length += want.arm_length - got.arm_length;
-  d.height += want.height - got.height;
+  d.back_waist_length += omega * (want.back_waist_length - got.back_waist_length);
+  d.inside_leg_length += omega * (want.inside_leg_length - got.inside_leg_length);
+  d.arm_length += omega * (want.arm_length - got.arm_length);
+  d.height += omega * (want.height - got.height);
   return d;
 }
 
@@ -171,19 +182,38 @@ Diagnostics checkMannequinMeasurements(const Measurements& m) {
 
 Mannequin generateMannequin(const Measurements& want, const MannequinOptions& o) {
   const BodyProportions proportions = proportionsFor(want);
-  Mannequin result;
-  result.design = want;
-  for (int round = 0;; ++round) {
-    const BodyShape shape = buildShape(result.design, proportions);
-    const Levels y = levelsFor(result.design, proportions);
-    result.mesh = mannequin::polygonise(shape, Vec3(0.0, y.waist, 0.0), o.facet_size_mm, o.facet_distance_mm);
-    if (!o.measure) return result;
-    result.measured = o.measure(result.mesh);
-    if (!result.measured || withinTolerance(want, *result.measured, o.tolerance) || round >= o.max_corrections)
-      return result;
-    result.design = corrected(result.design, want, *result.measured);
-    result.corrections = round + 1;
+  Measurements design = want;
+  Mannequin best;
+  double bestError = std::numeric_limits<double>::infinity();
+  for (int round = 0; round <= o.max_corrections; ++round) {
+    const BodyShape shape = buildShape(design, proportions);
+    const Levels y = levelsFor(design, proportions);
+    Mannequin candidate;
+    candidate.mesh = mannequin::polygonise(shape, Vec3(0.0, y.waist, 0.0), o.facet_size_mm, o.facet_distance_mm);
+    candidate.design = design;
+    candidate.corrections = round;
+    if (!o.measure) return candidate;
+    candidate.measured = o.measure(candidate.mesh);
+    if (!candidate.measured) break;  // keep the best body measured so far (or this one if none)
+    // Keep the best round: a measurer's landmarks can jump a step between rounds (its neck base and
+    // shoulder points move in steps), so a round may be worse than the one before; it is not returned.
+    const double error = worstError(want, *candidate.measured);
+    const bool better = error < bestError;
+    if (better) {
+      bestError = error;
+      best = candidate;
+    }
+    if (error <= o.tolerance) break;
+    design = corrected(design, want, *candidate.measured);
   }
+  if (!std::isfinite(bestError)) {
+    // The measurer never succeeded: return the body built from the wanted sizes as they are.
+    const BodyShape shape = buildShape(want, proportions);
+    best.mesh = mannequin::polygonise(shape, Vec3(0.0, levelsFor(want, proportions).waist, 0.0), o.facet_size_mm,
+                                      o.facet_distance_mm);
+    best.design = want;
+  }
+  return best;
 }
 
 }  // namespace seamster

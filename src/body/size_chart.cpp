@@ -25,13 +25,15 @@ double gradeSteps(const Measurements& m) { return (m.bust_girth - 880.0) / 40.0;
 }  // namespace
 
 const std::vector<SizeChartEntry>& womenSizeChart() {
-  // Bust, waist, hip: DOB/Burda normal sizes (bust = 2 × (size + 6) cm). Neck base, nape to waist,
-  // sleeve (arm) length and inside leg (waist to floor − body rise): Aldrich's table, UK size = EU − 26.
+  // Bust, waist, hip: DOB/Burda normal sizes (bust = 2 × (size + 6) cm). Neck base, nape to waist and
+  // sleeve (arm) length: Aldrich's table, UK size = EU size − 26. Inside leg: the waist held at 1050 mm
+  // (5/8 of the constant 168 cm height) less Aldrich's body rise, which grows 7 mm a size, so the crotch
+  // drops as the size grows while the height stays.
   static const std::vector<SizeChartEntry> chart = {
-      {34, entry(800, 620, 860, 350, 400, 764, 572)},   {36, entry(840, 660, 900, 360, 405, 767, 578)},
-      {38, entry(880, 700, 940, 370, 410, 770, 584)},   {40, entry(920, 740, 980, 380, 415, 773, 590)},
-      {42, entry(960, 780, 1020, 392, 420, 776, 596)},  {44, entry(1000, 820, 1060, 404, 425, 779, 602)},
-      {46, entry(1040, 860, 1100, 416, 430, 782, 608)}, {48, entry(1080, 900, 1140, 428, 435, 785, 614)},
+      {34, entry(800, 620, 860, 350, 400, 784, 572)},   {36, entry(840, 660, 900, 360, 405, 777, 578)},
+      {38, entry(880, 700, 940, 370, 410, 770, 584)},   {40, entry(920, 740, 980, 380, 415, 763, 590)},
+      {42, entry(960, 780, 1020, 392, 420, 756, 596)},  {44, entry(1000, 820, 1060, 404, 425, 749, 602)},
+      {46, entry(1040, 860, 1100, 416, 430, 742, 608)}, {48, entry(1080, 900, 1140, 428, 435, 735, 614)},
   };
   return chart;
 }

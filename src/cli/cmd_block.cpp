@@ -1,11 +1,16 @@
-// seamster-cli block KIND: draft a basic block for a size of the chart and save it as a pattern document.
+// seamster-cli block KIND: draft a basic block for a size of the chart, a measurements file or a measured
+// body, and save it as a pattern document.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "args.h"
 #include "commands.h"
 #include "seamster/blocks/block_kind.h"
+#include "seamster/body/measure.h"
 #include "seamster/body/size_chart.h"
+#include "seamster/io/body_import.h"
+#include "seamster/io/measurements_json.h"
 #include "seamster/io/pattern_json.h"
 #include "seamster/pattern/panel_geometry.h"
 #include "seamster/pattern/validation.h"
@@ -15,11 +20,13 @@ namespace seamster::cli {
 int runBlock(const CommandArgs& argv) {
   const std::vector<OptionSpec> specs = {
       {"size", true, "a size of the women's chart, 34–48 (default 38)"},
+      {"measurements", true, "a measurements file {\"measurements_mm\": {...}}"},
+      {"body", true, "a body mesh (OBJ, FBX, glTF, PLY, STL) to measure and draft for"},
       {"out", true, "the pattern document to write"},
   };
   Args args(argv, specs);
   if (args.help()) {
-    std::cout << usageText("block", "skirt|bodice|sleeve|dress|trousers [--size S] --out pattern.json",
+    std::cout << usageText("block", "skirt|bodice|sleeve|dress|trousers [--size S | --measurements m.json | --body BODY] --out pattern.json",
                            "Drafts a basic block from the measurements of a size (Aldrich's method; ease and\n"
                            "sources in docs/blocks.md), with its darts, seams, placement round the body and\n"
                            "fabric, and prints each seam's two side lengths.",
@@ -31,15 +38,38 @@ int runBlock(const CommandArgs& argv) {
   if (!kind) throw UsageError("unknown block '" + args.positional().front() + "' (skirt, bodice, sleeve, dress, trousers)");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out is required");
-  const int size = args.integer("size", kDefaultSize);
-  const std::optional<Measurements> m = measurementsForSize(size);
-  if (!m) {
-    std::cerr << "error: --size " << size << ": the chart has sizes 34, 36, … 48\n";
-    return kExitInvalidInput;
+  const int given = (args.value("size") ? 1 : 0) + (args.value("measurements") ? 1 : 0) + (args.value("body") ? 1 : 0);
+  if (given > 1) throw UsageError("give one of --size, --measurements and --body");
+  std::optional<Measurements> m;
+  std::string source;
+  if (const auto file = args.value("measurements")) {
+    Diagnostics diag;
+    m = loadMeasurements(*file, diag);
+    for (const Diagnostic& d : diag.items()) std::cerr << formatDiagnostic(d, *file) << "\n";
+    if (!m) return kExitInvalidInput;
+    source = *file;
+  } else if (const auto bodyFile = args.value("body")) {
+    BodyLoad load = loadBody(*bodyFile);
+    for (const Diagnostic& d : load.diagnostics.items()) std::cerr << formatDiagnostic(d, *bodyFile) << "\n";
+    if (!load.body) return kExitInvalidInput;
+    Diagnostics diag;
+    const std::optional<BodyMeasurement> measured = measureBody(load.body->mesh, diag);
+    for (const Diagnostic& d : diag.items()) std::cerr << formatDiagnostic(d, *bodyFile) << "\n";
+    if (!measured) return kExitInvalidInput;
+    m = measured->sizes;
+    source = *bodyFile;
+  } else {
+    const int size = args.integer("size", kDefaultSize);
+    m = measurementsForSize(size);
+    if (!m) {
+      std::cerr << "error: --size " << size << ": the chart has sizes 34, 36, … 48\n";
+      return kExitInvalidInput;
+    }
+    source = "size " + std::to_string(size);
   }
 
   PatternDocument doc = draftBlock(*kind, *m);
-  doc.metadata.title += ", size " + std::to_string(size);
+  doc.metadata.title += ", " + std::filesystem::path(source).filename().string();
   const Diagnostics diag = validateDocument(doc);
   for (const Diagnostic& d : diag.items()) std::cerr << formatDiagnostic(d, *out) << "\n";
   if (diag.hasErrors()) return kExitInvalidInput;

@@ -10,6 +10,7 @@
 #include "section_girth.h"
 #include "seamster/body/body_topology.h"
 #include "seamster/body/mannequin.h"
+#include "seamster/body/measure.h"
 #include "seamster/body/size_chart.h"
 
 namespace seamster {
@@ -28,7 +29,9 @@ Girths measureGirths(const TriMesh& body, const Measurements& m) {
   auto girth = [&](double ymm) { return 1000.0 * test::sectionGirth(body, ymm / 1000.0); };
   Girths g;
   double bustY = waistY;
-  for (double y = waistY + 100.0; y < nape - p.armscye_depth + 20.0; y += 2.0)
+  // Up to just above the bust line (an armscye depth + 2 cm below the nape): higher, the armpits join
+  // the arms to the section.
+  for (double y = waistY + 100.0; y < nape - p.armscye_depth - 10.0; y += 2.0)
     if (girth(y) > g.bust) g.bust = girth(y), bustY = y;
   double hipY = waistY;
   for (double y = crotch + 20.0; y < waistY - 60.0; y += 2.0)
@@ -47,6 +50,7 @@ void expectClosedAndOutward(const TriMesh& mesh, const std::string& what) {
   EXPECT_GT(signedVolume(mesh), 0.0) << what;
 }
 
+// Built once, without correction: the construction alone sets the girths, the crotch and the height.
 TEST(Mannequin, DefaultSizeIsWatertightAndHitsItsGirthsWithin1Percent) {
   const Measurements m = defaultMeasurements();
   const Mannequin body = generateMannequin(m);
@@ -65,12 +69,8 @@ TEST(Mannequin, DefaultSizeIsWatertightAndHitsItsGirthsWithin1Percent) {
   for (const Vec3& v : body.mesh.vertices)
     if (std::abs(v.x()) < 0.008 && v.y() > 0.5 && v.y() < 1.0) crotch = std::min(crotch, v.y());
   EXPECT_NEAR(1000.0 * crotch / m.inside_leg_length, 1.0, 0.01);
-  // Neck base girth: the section at the nape, back waist length above the waist line.
-  const double nape = proportionsFor(m).waist_height + m.back_waist_length;
-  const double neck = 1000.0 * test::sectionGirth(body.mesh, nape / 1000.0);
-  EXPECT_NEAR(neck / m.neck_base_girth, 1.0, 0.015);
-  std::printf("size 38: %d triangles, bust %.1f waist %.1f hip %.1f neck base %.1f mm, crotch %.1f mm, height %.1f mm\n",
-              body.mesh.triangleCount(), g.bust, g.waist, g.hip, neck, 1000.0 * crotch, 1000.0 * hi);
+  std::printf("size 38: %d triangles, bust %.1f waist %.1f hip %.1f mm, crotch %.1f mm, height %.1f mm\n",
+              body.mesh.triangleCount(), g.bust, g.waist, g.hip, 1000.0 * crotch, 1000.0 * hi);
   // A woman's body of 1.68 m and these girths holds about 55–70 litres.
   EXPECT_GT(signedVolume(body.mesh), 0.045);
   EXPECT_LT(signedVolume(body.mesh), 0.080);
@@ -91,6 +91,59 @@ TEST(Mannequin, EverySizeOfTheChartBuildsAndMeasuresBack) {
     EXPECT_NEAR(g.bust / e.measurements.bust_girth, 1.0, 0.01) << what;
     EXPECT_NEAR(g.waist / e.measurements.waist_girth, 1.0, 0.01) << what;
     EXPECT_NEAR(g.hip / e.measurements.hip_girth, 1.0, 0.01) << what;
+  }
+}
+
+std::optional<Measurements> measured(const TriMesh& mesh) {
+  Diagnostics diag;
+  const std::optional<BodyMeasurement> m = measureBody(mesh, diag);
+  if (!m) return std::nullopt;
+  return m->sizes;
+}
+
+double worstRelativeError(const Measurements& want, const Measurements& got, std::string& which) {
+  const struct {
+    const char* name;
+    double w, g;
+  } sizes[] = {{"bust", want.bust_girth, got.bust_girth},
+               {"waist", want.waist_girth, got.waist_girth},
+               {"hip", want.hip_girth, got.hip_girth},
+               {"neck base", want.neck_base_girth, got.neck_base_girth},
+               {"back waist length", want.back_waist_length, got.back_waist_length},
+               {"inside leg", want.inside_leg_length, got.inside_leg_length},
+               {"arm length", want.arm_length, got.arm_length},
+               {"height", want.height, got.height}};
+  double worst = 0.0;
+  for (const auto& s : sizes)
+    if (std::abs(s.g / s.w - 1.0) > worst) worst = std::abs(s.g / s.w - 1.0), which = s.name;
+  return worst;
+}
+
+TEST(Mannequin, DefaultSizeMeasuresBackWithin1PercentByBodyMeasure) {
+  // The acceptance of issue #4: measured with body/measure.h, every girth and length within 1 %.
+  MannequinOptions o;
+  o.measure = measured;
+  const Measurements want = defaultMeasurements();
+  const Mannequin body = generateMannequin(want, o);
+  ASSERT_TRUE(body.measured.has_value());
+  std::string which;
+  EXPECT_LT(worstRelativeError(want, *body.measured, which), 0.01) << which;
+  expectClosedAndOutward(body.mesh, "size 38 corrected");
+}
+
+TEST(Mannequin, EverySizeMeasuresBackByBodyMeasure) {
+  // The sweep at the default facets; body/measure.h's neck base and shoulder points move in steps,
+  // so the correction cannot always get below 1 % (docs/mannequin.md lists each size).
+  MannequinOptions o;
+  o.measure = measured;
+  for (const SizeChartEntry& e : womenSizeChart()) {
+    const Mannequin body = generateMannequin(e.measurements, o);
+    ASSERT_TRUE(body.measured.has_value()) << e.size;
+    std::string which;
+    const double worst = worstRelativeError(e.measurements, *body.measured, which);
+    std::printf("size %d measured by body/measure.h: worst %.2f %% (%s), %d rounds\n", e.size, 100.0 * worst,
+                which.c_str(), body.corrections);
+    EXPECT_LT(worst, 0.015) << "size " << e.size << ": " << which;
   }
 }
 

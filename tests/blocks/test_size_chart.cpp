@@ -1,5 +1,5 @@
-// The size chart: the published relation bust = 2 × (size + 6) cm, a grading that grows with the size,
-// and proportions that put the waist at inside leg + body rise.
+// The size chart: the published relation bust = 2 × (size + 6) cm, a grading that grows with the size at
+// a constant height, and proportions that put the waist at inside leg + body rise.
 #include <gtest/gtest.h>
 
 #include "seamster/body/size_chart.h"
@@ -18,7 +18,7 @@ TEST(SizeChart, CoversSizes34To48WithBustTwiceSizePlusSix) {
   }
 }
 
-TEST(SizeChart, EveryMeasurementGrowsWithTheSize) {
+TEST(SizeChart, GirthsAndUpperBodyLengthsGrowWithTheSize) {
   const auto& chart = womenSizeChart();
   for (std::size_t i = 1; i < chart.size(); ++i) {
     const Measurements& a = chart[i - 1].measurements;
@@ -28,7 +28,8 @@ TEST(SizeChart, EveryMeasurementGrowsWithTheSize) {
     EXPECT_GT(b.hip_girth, a.hip_girth);
     EXPECT_GT(b.neck_base_girth, a.neck_base_girth);
     EXPECT_GT(b.back_waist_length, a.back_waist_length);
-    EXPECT_GT(b.inside_leg_length, a.inside_leg_length);
+    EXPECT_LT(b.inside_leg_length, a.inside_leg_length);  // the crotch drops, the waist stays
+    EXPECT_DOUBLE_EQ(proportionsFor(b).waist_height, proportionsFor(a).waist_height);
     EXPECT_GT(b.arm_length, a.arm_length);
   }
 }
