@@ -220,7 +220,8 @@ DistanceField DistanceField::build(const TriMesh& body, double cellSize) {
         for (int i = from.x(); i <= to.x(); ++i) {
           const std::size_t id = field.index(i, j, k);
           Feature feature = Feature::Face;
-          const float d = static_cast<float>((node(i, j, k) - closestOnTriangle(node(i, j, k), a, b, c, feature)).norm());
+          const Vec3 p = node(i, j, k);
+          const float d = static_cast<float>((p - closestOnTriangle(p, a, b, c, feature)).norm());
           if (d < unsignedDistance[id]) {
             unsignedDistance[id] = d;
             nearest[id] = t;

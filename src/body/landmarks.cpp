@@ -163,7 +163,8 @@ std::optional<BodyLandmarks> findLandmarks(const TriMesh& body, Diagnostics& dia
     if (torso && arm) {
       const double torsoEdge = side > 0 ? loopMaxX(*torso) : loopMinX(*torso);
       const double armEdge = side > 0 ? loopMinX(*arm) : loopMaxX(*arm);
-      armpit = Vec3(0.5 * (torsoEdge + armEdge), armpitHeight, 0.5 * (loopCentroid(*torso).z() + loopCentroid(*arm).z()));
+      const double z = 0.5 * (loopCentroid(*torso).z() + loopCentroid(*arm).z());
+      armpit = Vec3(0.5 * (torsoEdge + armEdge), armpitHeight, z);
     }
     (side > 0 ? lm.armpitLeft : lm.armpitRight) = armpit;
   }

@@ -82,7 +82,9 @@ std::optional<BodyMeasurement> measureBody(const TriMesh& body, Diagnostics& dia
   s.inside_leg_length = units::mToMm(lm.crotchHeight);
   // Shoulder point to wrist: the arm is straight in a standing pose, so the path over the elbow is
   // the straight distance; the mean of both arms.
-  s.arm_length = units::mToMm(0.5 * ((lm.wristLeft - lm.shoulderLeft).norm() + (lm.wristRight - lm.shoulderRight).norm()));
+  const double left = (lm.wristLeft - lm.shoulderLeft).norm();
+  const double right = (lm.wristRight - lm.shoulderRight).norm();
+  s.arm_length = units::mToMm(0.5 * (left + right));
   return m;
 }
 

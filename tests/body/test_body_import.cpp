@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "body/body_data.h"
+#include "body/test_meshes.h"
 #include "seamster/body/body_topology.h"
 #include "seamster/io/body_import.h"
 
@@ -106,6 +107,48 @@ TEST(BodyImport, UpsideDownBodyIsTurnedOver) {
   for (int v = 0; v < body->vertexCount(); ++v)
     worst = std::max(worst, (load.body->mesh.vertices[v] - body->vertices[v]).norm());
   EXPECT_LT(worst, 1e-6);
+}
+
+/// Writes a mesh as ASCII STL (every triangle with its own three vertices) or ASCII PLY (indexed).
+std::filesystem::path writeStlAndPly(const TriMesh& mesh, const std::string& name, bool stl) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream out(path);
+  out.precision(17);
+  if (stl) {
+    out << "solid body\n";
+    for (const Triangle& t : mesh.triangles) {
+      out << "facet normal 0 0 0\nouter loop\n";
+      for (int v : t) {
+        const Vec3& p = mesh.vertices[v];
+        out << "vertex " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+      }
+      out << "endloop\nendfacet\n";
+    }
+    out << "endsolid body\n";
+  } else {
+    out << "ply\nformat ascii 1.0\nelement vertex " << mesh.vertexCount()
+        << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << mesh.triangleCount()
+        << "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const Vec3& p : mesh.vertices) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    for (const Triangle& t : mesh.triangles) out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+  return path;
+}
+
+TEST(BodyImport, StlTrianglesAreWeldedIntoAClosedSurfaceAndPlyReads) {
+  // A 170 cm slab: STL repeats each vertex for every triangle, so only welding closes it.
+  const TriMesh slab = test::box(Vec3(-20, 0, -12.5), Vec3(20, 170, 12.5));
+  for (bool stl : {true, false}) {
+    const auto path = writeStlAndPly(slab, stl ? "seamster_slab.stl" : "seamster_slab.ply", stl);
+    const BodyLoad load = loadBody(path);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(load.body) << allMessages(load.diagnostics);
+    EXPECT_FALSE(load.diagnostics.hasErrors());
+    EXPECT_EQ(load.body->unit, LengthUnit::Centimetre);
+    EXPECT_EQ(load.body->mesh.vertexCount(), 8) << (stl ? "stl" : "ply");
+    EXPECT_EQ(load.body->mesh.triangleCount(), 12);
+    EXPECT_NEAR(signedVolume(load.body->mesh), 0.4 * 1.7 * 0.25, 1e-9);
+  }
 }
 
 TEST(BodyImport, BadFilesGiveClearErrors) {
