@@ -1,5 +1,5 @@
 // Loading a scene for the solver benchmarks: a pattern from patterns/, meshed at a given edge length,
-// with the shared GarmentCode mean body as its collider when the scene has a body.
+// with the default mannequin (bodies/mannequin_size38.obj) as its collider when the scene has a body.
 #pragma once
 
 #include <filesystem>
@@ -23,7 +23,7 @@ inline sim::SimSetup loadScene(const std::string& pattern, double edge_mm, bool 
   options.edgeLength_mm = edge_mm;
   sim::SimSetup setup = sim::makeGarmentSetup(*load.document, meshPattern(*load.document, options));
   if (withBody) {
-    const std::filesystem::path body = std::filesystem::path(SEAMSTER_SHARED_DATA) / "bodies/garmentcode/mean_all.obj";
+    const std::filesystem::path body = std::filesystem::path(SEAMSTER_BODIES) / "mannequin_size38.obj";
     BodyLoad b = loadBody(body);
     if (!b.body) throw std::runtime_error("cannot load the body " + body.string());
     setup.colliders.push_back(sim::makeBodyCollider(std::make_shared<const DistanceField>(DistanceField::build(b.body->mesh))));

@@ -43,13 +43,12 @@ const std::vector<OptionSpec> kSewOptions = {
     {"threads", true, "worker threads (default 1); results are identical for any count"},
 };
 
-// The shipped default mannequin: the first file in bodies/ named default.*.
+// The shipped default mannequin (size 38, the size of the blocks).
 std::optional<fs::path> defaultBodyPath() {
+  const fs::path path = fs::path(SEAMSTER_BODIES) / "mannequin_size38.obj";
   std::error_code ec;
-  std::optional<fs::path> found;
-  for (const auto& entry : fs::directory_iterator(SEAMSTER_BODIES, ec))
-    if (entry.path().stem() == "default" && (!found || entry.path() < *found)) found = entry.path();
-  return found;
+  if (fs::exists(path, ec)) return path;
+  return std::nullopt;
 }
 
 bool writeText(const std::string& path, const std::string& text) {

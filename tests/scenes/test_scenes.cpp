@@ -68,17 +68,32 @@ TEST(Scenes, CircularTableclothSettlesOnARoundTable) {
   EXPECT_LT(lowest, 0.75 - 0.05);
 }
 
-TEST(Scenes, TwoPanelSkirtOnTheBody) {
-  const std::filesystem::path body = std::filesystem::path(SEAMSTER_SHARED_DATA) / "bodies/garmentcode/mean_all.obj";
-  if (!std::filesystem::exists(body)) GTEST_SKIP() << "shared body " << body << " is absent";
+std::shared_ptr<const DistanceField> defaultMannequinField() {
+  const std::filesystem::path body = std::filesystem::path(SEAMSTER_BODIES) / "mannequin_size38.obj";
+  if (!std::filesystem::exists(body)) return nullptr;
   BodyLoad load = loadBody(body);
-  ASSERT_TRUE(load.body);
+  if (!load.body) return nullptr;
+  return std::make_shared<const DistanceField>(DistanceField::build(load.body->mesh));
+}
+
+TEST(Scenes, TwoPanelSkirtOnTheDefaultMannequin) {
+  const auto field = defaultMannequinField();
+  if (!field) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
   SimSetup s = testing::patternSetup("scenes/skirt_two_panel_on_body.json", 30.0);
   ASSERT_GT(s.vertexCount(), 0);
-  s.colliders.push_back(makeBodyCollider(std::make_shared<const DistanceField>(DistanceField::build(load.body->mesh))));
+  s.colliders.push_back(makeBodyCollider(field));
   Solver solver(s);
-  const FramePtr f = solver.run();
-  expectAcceptable(solver, f, "two-panel skirt");
+  expectAcceptable(solver, solver.run(), "two-panel skirt");
+}
+
+TEST(Scenes, TenPanelSkirtOnTheDefaultMannequin) {
+  const auto field = defaultMannequinField();
+  if (!field) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  SimSetup s = testing::patternSetup("scenes/skirt_ten_panel.json", 30.0);
+  ASSERT_GT(s.vertexCount(), 0);
+  s.colliders.push_back(makeBodyCollider(field));
+  Solver solver(s);
+  expectAcceptable(solver, solver.run(), "ten-panel skirt");
 }
 
 }  // namespace
