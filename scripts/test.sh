@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
 # Builds Seamster with warnings as errors and runs the whole test suite (GUI tests under Xvfb). First the
-# CLI runs over every invalid input under AddressSanitizer + UndefinedBehaviorSanitizer.
+# pattern-loading tests run under AddressSanitizer + UndefinedBehaviorSanitizer.
 # This is README's second command and the only thing .ci/run calls.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc)
 
-# Sanitized core + CLI over the invalid-input set: nothing may crash, leak or hit undefined behaviour.
+# The loading path (parse, migrate, read, validate, GarmentCode import) under AddressSanitizer + UBSan:
+# every invalid fixture, truncations of valid files and broken imports may not crash, leak or hit undefined
+# behaviour. These are the code paths `seamster-cli validate` runs; building only them keeps CI short.
 cmake --preset asan
-cmake --build --preset asan -j "$jobs" --target seamster-cli
-bash tests/cli/validate_all.sh build-asan/src/cli/seamster-cli
+cmake --build --preset asan -j "$jobs" --target test_io test_pattern test_geometry
+for t in io/test_io pattern/test_pattern geometry/test_geometry; do
+  build-asan/tests/$t --gtest_brief=1
+done
 
 cmake --preset ci
 cmake --build --preset ci -j "$jobs"

@@ -22,6 +22,7 @@ int runRender(const CommandArgs& args);
 int runMannequin(const CommandArgs& args);
 int runBlock(const CommandArgs& args);
 int runImport(const CommandArgs& args);
+int runFormat(const CommandArgs& args);
 int runMeasure(const CommandArgs& args);
 
 }  // namespace seamster::cli

@@ -18,6 +18,7 @@ const Command kCommands[] = {
     {"mannequin", "build the parametric A-pose mannequin for a size and write it as OBJ", runMannequin},
     {"block", "draft a basic block (skirt, bodice, sleeve, dress, trousers) for a size", runBlock},
     {"import", "convert a GarmentCode pattern into a Seamster pattern document", runImport},
+    {"format", "rewrite pattern documents in canonical form (or --check that they are)", runFormat},
     {"measure", "import a body mesh, check it and measure its eight control sizes and landmarks", runMeasure},
 };
 
