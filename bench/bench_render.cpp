@@ -33,7 +33,8 @@ void addFoldedSkirt(RenderScene& scene) {
     }
   for (int k = 0; k < 4; ++k) {
     std::vector<Vec3> seam;
-    for (int j = 0; j <= down; ++j) seam.push_back(scene.garment.vertices[static_cast<std::size_t>(j * (around + 1) + k * around / 4)]);
+    for (int j = 0; j <= down; ++j)
+      seam.push_back(scene.garment.vertices[static_cast<std::size_t>(j * (around + 1) + k * around / 4)]);
     scene.seamLines.push_back(seam);
   }
 }

@@ -146,8 +146,8 @@ int runRender(const CommandArgs& argv) {
     return kExitInvalidInput;
   }
   std::printf("wrote %s: %dx%d, %s view, %d body + %d garment triangles, %zu seam lines, rendered in %.3f s\n",
-              out->c_str(), image.width, image.height, std::string(toString(*view)).c_str(),
-              scene.body.triangleCount(), scene.garment.triangleCount(), scene.seamLines.size(), seconds);
+              out->c_str(), image.width, image.height, std::string(toString(*view)).c_str(), scene.body.triangleCount(),
+              scene.garment.triangleCount(), scene.seamLines.size(), seconds);
   return kExitOk;
 }
 

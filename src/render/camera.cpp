@@ -86,7 +86,8 @@ Camera frameView(View view, const std::vector<Vec3>& points, int width, int heig
   const double fu = uMax > uMin ? usable * width / (uMax - uMin) : std::numeric_limits<double>::max();
   const double fv = vMax > vMin ? usable * height / (vMax - vMin) : std::numeric_limits<double>::max();
   cam.focal_px = std::min(fu, fv) < std::numeric_limits<double>::max() ? std::min(fu, fv) : 1.0;
-  cam.principal_px = Vec2(0.5 * width - cam.focal_px * 0.5 * (uMin + uMax), 0.5 * height + cam.focal_px * 0.5 * (vMin + vMax));
+  cam.principal_px =
+      Vec2(0.5 * width - cam.focal_px * 0.5 * (uMin + uMax), 0.5 * height + cam.focal_px * 0.5 * (vMin + vMax));
   return cam;
 }
 

@@ -17,7 +17,8 @@ void setGarment(RenderScene& scene, const GarmentMesh& garment, const std::vecto
   const auto polyline = [&](const std::vector<int>& side) {
     std::vector<Vec3> line;
     for (int v : side)
-      if (v >= 0 && static_cast<std::size_t>(v) < positions_m.size()) line.push_back(positions_m[static_cast<std::size_t>(v)]);
+      if (v >= 0 && static_cast<std::size_t>(v) < positions_m.size())
+        line.push_back(positions_m[static_cast<std::size_t>(v)]);
     return line;
   };
   for (const SeamMatch& seam : garment.seams) {
@@ -40,7 +41,8 @@ std::vector<BoundaryEdge> boundaryEdges(const TriMesh& mesh, const std::vector<i
   std::vector<BoundaryEdge> edges;
   for (const auto& [edge, count] : uses)
     if (count == 1) {
-      const int panel = static_cast<std::size_t>(edge.first) < panelOf.size() ? panelOf[static_cast<std::size_t>(edge.first)] : 0;
+      const int panel =
+          static_cast<std::size_t>(edge.first) < panelOf.size() ? panelOf[static_cast<std::size_t>(edge.first)] : 0;
       edges.push_back({edge.first, edge.second, panel});
     }
   return edges;

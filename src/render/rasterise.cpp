@@ -76,7 +76,8 @@ void rasteriseMesh(SampleBuffer& buffer, const Camera& camera, const TriMesh& me
     if (x0 > x1 || y0 > y1) continue;
 
     // Where the vertex normals cancel (a fold back on itself), the flat normal facing the camera.
-    const Vec3 faceWorld = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
+    const Vec3 faceWorld =
+        (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
     const Vec3f faceNormal = facing * (camera.worldToCamera * faceWorld).normalized().cast<float>();
     const Vec3f n0 = facing * normals[idx[0]], n1 = facing * normals[idx[1]], n2 = facing * normals[idx[2]];
     const float invArea = 1.0f / area;

@@ -22,7 +22,8 @@ std::vector<std::uint16_t> garmentMaterials(const RenderScene& scene) {
   std::vector<std::uint16_t> materials(scene.garment.triangles.size(), panelMaterial(0));
   for (std::size_t t = 0; t < materials.size(); ++t) {
     const int v = scene.garment.triangles[t][0];
-    if (v >= 0 && static_cast<std::size_t>(v) < scene.garmentPanel.size()) materials[t] = panelMaterial(scene.garmentPanel[v]);
+    if (v >= 0 && static_cast<std::size_t>(v) < scene.garmentPanel.size())
+      materials[t] = panelMaterial(scene.garmentPanel[v]);
   }
   return materials;
 }

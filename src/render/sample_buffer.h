@@ -27,7 +27,7 @@ enum class Overlay : std::uint8_t { None = 0, Wire = 1, Seam = 2 };
 struct SampleBuffer {
   int width = 0, height = 0;  ///< samples: picture size times the supersampling factor
   int supersampling = 1;
-  std::vector<float> depth;                          ///< metres along the camera's forward axis; +inf empty
+  std::vector<float> depth;  ///< metres along the camera's forward axis; +inf empty
   /// Unit camera-space normal · 32767, facing the camera; left unset (never read) where material is the
   /// backdrop, so the memory of empty samples is never touched.
   std::unique_ptr<std::array<std::int16_t, 3>[]> normal;
@@ -35,8 +35,13 @@ struct SampleBuffer {
   std::vector<Overlay> overlay;
 
   SampleBuffer(int w, int h, int ss)
-      : width(w), height(h), supersampling(ss), depth(static_cast<std::size_t>(w) * h, kEmpty),
-        normal(new std::array<std::int16_t, 3>[depth.size()]), material(depth.size(), kBackground), overlay(depth.size(), Overlay::None) {}
+      : width(w),
+        height(h),
+        supersampling(ss),
+        depth(static_cast<std::size_t>(w) * h, kEmpty),
+        normal(new std::array<std::int16_t, 3>[depth.size()]),
+        material(depth.size(), kBackground),
+        overlay(depth.size(), Overlay::None) {}
 
   static constexpr float kEmpty = std::numeric_limits<float>::infinity();
 };

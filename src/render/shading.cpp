@@ -51,8 +51,8 @@ class SrgbEncoder {
 // The key comes from well to the side so vertical folds alternate between lit and shaded flanks.
 const Vec3f kKeyDirection = Vec3f(-0.72f, 0.55f, -0.45f).normalized();  // upper left, in front
 const Vec3f kFillDirection = Vec3f(0.75f, 0.10f, -0.65f).normalized();  // right, low
-const Vec3f kKeyColour(0.90f, 0.86f, 0.80f);                             // warm
-const Vec3f kFillColour(0.22f, 0.24f, 0.28f);                            // cool
+const Vec3f kKeyColour(0.90f, 0.86f, 0.80f);                            // warm
+const Vec3f kFillColour(0.22f, 0.24f, 0.28f);                           // cool
 const Vec3f kSkyAmbient(0.26f, 0.27f, 0.29f), kGroundAmbient(0.10f, 0.095f, 0.09f);
 constexpr float kRimStrength = 0.22f;
 constexpr float kKeyWrap = 0.15f, kFillWrap = 0.5f;
@@ -160,10 +160,12 @@ class Resolver {
           shadowPixels_ = {0, camera_.width - 1, 0, camera_.height - 1};
           return;
         }
-        minX = std::min(minX, p.x()), maxX = std::max(maxX, p.x()), minY = std::min(minY, p.y()), maxY = std::max(maxY, p.y());
+        minX = std::min(minX, p.x()), maxX = std::max(maxX, p.x()), minY = std::min(minY, p.y()),
+        maxY = std::max(maxY, p.y());
       }
-    shadowPixels_ = {static_cast<int>(std::max(-1.0, std::floor(minX))), static_cast<int>(std::min(1e9, std::ceil(maxX))),
-                     static_cast<int>(std::max(-1.0, std::floor(minY))), static_cast<int>(std::min(1e9, std::ceil(maxY)))};
+    shadowPixels_ = {
+        static_cast<int>(std::max(-1.0, std::floor(minX))), static_cast<int>(std::min(1e9, std::ceil(maxX))),
+        static_cast<int>(std::max(-1.0, std::floor(minY))), static_cast<int>(std::min(1e9, std::ceil(maxY)))};
   }
 
   /// 1 where the backdrop is unshaded; less where the pixel's ray meets the floor near the footprint.
@@ -221,7 +223,8 @@ class Resolver {
 
 }  // namespace
 
-Image resolve(const SampleBuffer& buffer, const Camera& camera, const RenderOptions& options, const GroundShadow& shadow) {
+Image resolve(const SampleBuffer& buffer, const Camera& camera, const RenderOptions& options,
+              const GroundShadow& shadow) {
   return Resolver(buffer, camera, options, shadow).run();
 }
 

@@ -17,6 +17,7 @@ struct GroundShadow {
 };
 
 /// Shades every sample once and box-filters each supersampling block into one sRGB pixel.
-Image resolve(const SampleBuffer& buffer, const Camera& camera, const RenderOptions& options, const GroundShadow& shadow);
+Image resolve(const SampleBuffer& buffer, const Camera& camera, const RenderOptions& options,
+              const GroundShadow& shadow);
 
 }  // namespace seamster::render_detail

@@ -60,7 +60,8 @@ inline PixelBox projectedBox(const Camera& camera, const std::vector<Vec3>& poin
   double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
   for (const Vec3& p : points) {
     const Vec3 q = camera.project(p);
-    minX = std::min(minX, q.x()), maxX = std::max(maxX, q.x()), minY = std::min(minY, q.y()), maxY = std::max(maxY, q.y());
+    minX = std::min(minX, q.x()), maxX = std::max(maxX, q.x()), minY = std::min(minY, q.y()),
+    maxY = std::max(maxY, q.y());
   }
   return {static_cast<int>(std::floor(minX)), static_cast<int>(std::floor(maxX)), static_cast<int>(std::floor(minY)),
           static_cast<int>(std::floor(maxY))};

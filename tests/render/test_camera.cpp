@@ -7,7 +7,8 @@ namespace seamster {
 namespace {
 
 TEST(Camera, ViewNamesRoundTripAndUnknownNamesAreRejected) {
-  for (View view : {View::Front, View::Side, View::Back, View::ThreeQuarter}) EXPECT_EQ(parseView(toString(view)), view);
+  for (View view : {View::Front, View::Side, View::Back, View::ThreeQuarter})
+    EXPECT_EQ(parseView(toString(view)), view);
   EXPECT_FALSE(parseView("bogus"));
   EXPECT_FALSE(parseView(""));
   EXPECT_FALSE(parseView("Front"));
@@ -56,7 +57,9 @@ TEST(Camera, PerspectiveIsMildAndOrthographicHasNone) {
   // depth ratio of a 20° lens would allow for a body-sized scene.
   const std::vector<Vec3> points = {Vec3(-0.3, 0.0, -0.3), Vec3(0.3, 1.8, 0.3)};
   const Camera persp = frameView(View::Front, points, 400, 400);
-  const auto height = [](const Camera& c, double z) { return c.project(Vec3(0, 0, z)).y() - c.project(Vec3(0, 1, z)).y(); };
+  const auto height = [](const Camera& c, double z) {
+    return c.project(Vec3(0, 0, z)).y() - c.project(Vec3(0, 1, z)).y();
+  };
   const double ratio = height(persp, 0.3) / height(persp, -0.3);
   EXPECT_GT(ratio, 1.05);
   EXPECT_LT(ratio, 1.25);

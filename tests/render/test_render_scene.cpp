@@ -18,7 +18,8 @@ using test::flatBackdrop;
 using test::projectedBox;
 
 const TriMesh* meanAllBody() {
-  static const BodyLoad load = loadBody(std::filesystem::path(SEAMSTER_SHARED_DATA) / "bodies/garmentcode/mean_all.obj");
+  static const BodyLoad load =
+      loadBody(std::filesystem::path(SEAMSTER_SHARED_DATA) / "bodies/garmentcode/mean_all.obj");
   return load.body ? &load.body->mesh : nullptr;
 }
 
@@ -43,7 +44,8 @@ void expectSilhouetteMatchesProjection(const TriMesh& mesh, View view, int width
   // Framing: the projection is centred with the default 5 % margin on the tighter side.
   EXPECT_NEAR(0.5 * (expected.minX + expected.maxX), 0.5 * width, 1.5);
   EXPECT_NEAR(0.5 * (expected.minY + expected.maxY), 0.5 * height, 1.5);
-  const double fill = std::max((expected.maxX - expected.minX + 1.0) / width, (expected.maxY - expected.minY + 1.0) / height);
+  const double fill =
+      std::max((expected.maxX - expected.minX + 1.0) / width, (expected.maxY - expected.minY + 1.0) / height);
   EXPECT_NEAR(fill, 0.9, 0.01);
 }
 
@@ -168,8 +170,9 @@ TEST(RenderScene, SeamsShowOnTheSurfaceAndHideBehindIt) {
   scene.seamLines = {{Vec3(-0.2, 0.1, 0.0), Vec3(0.2, 0.1, 0.0)}};  // on the front of the quad
   const Image visible = renderScene(scene, camera, options);
   const Vec3 onSeam = camera.project(Vec3(0.0, 0.1, 0.0));
-  EXPECT_LT(colourDistanceSq(visible.at(static_cast<int>(onSeam.x()), static_cast<int>(onSeam.y())), options.seamColour),
-            40 * 40);
+  EXPECT_LT(
+      colourDistanceSq(visible.at(static_cast<int>(onSeam.x()), static_cast<int>(onSeam.y())), options.seamColour),
+      40 * 40);
 
   scene.seamLines = {{Vec3(-0.2, 0.1, -0.05), Vec3(0.2, 0.1, -0.05)}};  // 5 cm behind it
   EXPECT_EQ(renderScene(scene, camera, options), plain);
@@ -211,8 +214,8 @@ TEST(RenderScene, RenderingIsDeterministic) {
 
 TEST(RenderScene, DegenerateInputDrawsNothingAndDoesNotCrash) {
   RenderScene scene;
-  addQuad(scene.garment, 0.0, 0.0, 0.0, 0.3, 0.0);        // zero width
-  scene.garment.triangles.push_back({0, 1, 99});         // index out of range: the garment is skipped
+  addQuad(scene.garment, 0.0, 0.0, 0.0, 0.3, 0.0);  // zero width
+  scene.garment.triangles.push_back({0, 1, 99});    // index out of range: the garment is skipped
   scene.body = box(Vec3(-0.1, -0.1, -0.1), Vec3(0.1, 0.1, 0.1));
   scene.body.vertices[0] = Vec3(std::nan(""), 0.0, 0.0);  // NaN corner: its triangles cover nothing
   const Camera camera = frameView(View::Front, {Vec3(-0.5, -0.5, 0), Vec3(0.5, 0.5, 0)}, 50, 50);

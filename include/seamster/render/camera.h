@@ -22,9 +22,9 @@ struct Camera {
   Vec3 eye = Vec3::Zero();
   Mat3 worldToCamera = Mat3::Identity();  ///< rows: right, up, forward (unit, world coordinates)
   bool orthographic = false;
-  double focal_px = 1.0;                  ///< pixels per unit of x/z (perspective) or per metre (orthographic)
-  Vec2 principal_px = Vec2::Zero();       ///< where the optical axis meets the picture, pixels
-  int width = 0, height = 0;              ///< picture size, pixels
+  double focal_px = 1.0;             ///< pixels per unit of x/z (perspective) or per metre (orthographic)
+  Vec2 principal_px = Vec2::Zero();  ///< where the optical axis meets the picture, pixels
+  int width = 0, height = 0;         ///< picture size, pixels
 
   /// (pixel x to the right, pixel y downwards, depth along the forward axis in metres) of a world point;
   /// pixel centres are at half-integers, so the top-left pixel covers [0, 1)².

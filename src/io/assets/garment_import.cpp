@@ -1,8 +1,8 @@
 #include "seamster/io/garment_import.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -13,7 +13,8 @@ namespace {
 
 std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -24,7 +25,8 @@ void gatherPanels(const aiScene& scene, const aiNode& node, const aiMatrix4x4& p
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
     const aiMesh& part = *scene.mMeshes[node.mMeshes[k]];
     const int panel = static_cast<int>(out.panelNames.size());
-    out.panelNames.push_back(part.mName.length > 0 ? std::string(part.mName.C_Str()) : "panel " + std::to_string(panel));
+    out.panelNames.push_back(part.mName.length > 0 ? std::string(part.mName.C_Str())
+                                                   : "panel " + std::to_string(panel));
     const int base = out.mesh.vertexCount();
     for (unsigned v = 0; v < part.mNumVertices; ++v) {
       const aiVector3D p = transform * part.mVertices[v];
@@ -34,7 +36,8 @@ void gatherPanels(const aiScene& scene, const aiNode& node, const aiMatrix4x4& p
     for (unsigned f = 0; f < part.mNumFaces; ++f) {
       const aiFace& face = part.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines are not cloth
-      out.mesh.triangles.push_back({base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+      out.mesh.triangles.push_back({base + static_cast<int>(face.mIndices[0]),
+                                    base + static_cast<int>(face.mIndices[1]),
                                     base + static_cast<int>(face.mIndices[2])});
     }
   }
@@ -61,8 +64,8 @@ GarmentImport importGarmentMesh(const std::filesystem::path& path) {
   }
   try {
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                                aiProcess_SortByPType);
+    const aiScene* scene = importer.ReadFile(
+        path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
     if (!scene || !scene->mRootNode) {
       result.diagnostics.error("", std::string("cannot read the file: ") + importer.GetErrorString());
       return result;
