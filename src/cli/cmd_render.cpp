@@ -21,7 +21,9 @@
 namespace seamster::cli {
 namespace {
 
-constexpr int kMaxSide = 4096;  // 4096² pixels at 2×2 supersampling already needs ~0.9 GB of samples
+constexpr int kMaxSide = 4096;
+// The sample buffer holds 13 bytes a sample: 4096² pixels at 2×2 supersampling is ~0.9 GB, the ceiling.
+constexpr long long kMaxSamples = 4096LL * 4096 * 4;
 
 const std::vector<OptionSpec> kRenderOptions = {
     {"body", true, "body mesh (OBJ, FBX, glTF/GLB, PLY, STL) to dress"},
@@ -111,6 +113,10 @@ int runRender(const CommandArgs& argv) {
   RenderOptions options;
   options.supersampling = args.integer("supersampling", 2);
   if (options.supersampling < 1 || options.supersampling > 4) throw UsageError("--supersampling must be 1 to 4");
+  if (static_cast<long long>(size.width) * size.height * options.supersampling * options.supersampling > kMaxSamples)
+    throw UsageError("--size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                     " at --supersampling " + std::to_string(options.supersampling) + " needs more than " +
+                     std::to_string(kMaxSamples) + " samples: lower one of them");
   options.wireframe = args.flag("wireframe");
   const double edgeLength = args.number("edge-length", 10.0);
   if (!(edgeLength > 0.0)) throw UsageError("--edge-length must be positive");

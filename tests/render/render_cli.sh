@@ -37,6 +37,7 @@ expect 2 "no --out" "$skirt"
 expect 2 "nothing to render" --out "$tmp/a.png"
 expect 2 "two garments" "$skirt" "$skirt" --out "$tmp/a.png"
 expect 2 "supersampling out of range" "$skirt" --out "$tmp/a.png" --supersampling 9
+expect 2 "too many samples" "$skirt" --out "$tmp/a.png" --size 4096x4096 --supersampling 4
 [ -e "$tmp/a.png" ] && { echo "FAIL: a failed render left a file behind"; fail=1; }
 
 expect 0 "skirt alone" "$skirt" --out "$tmp/skirt.png" --size 64x96 --view three-quarter --wireframe
