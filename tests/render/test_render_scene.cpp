@@ -55,6 +55,28 @@ TEST(RenderScene, BoxSilhouetteMatchesItsProjectedBoundsInEveryView) {
     for (bool orthographic : {false, true}) expectSilhouetteMatchesProjection(mesh, view, 200, 280, orthographic);
 }
 
+TEST(RenderScene, PictureDoesNotDependOnUnitsOrWhereTheSceneIs) {
+  // Framing adapts to the scene's size and position, and projection happens relative to the eye in double
+  // precision, so a body in millimetres or ten kilometres from the origin renders the same silhouette.
+  const TriMesh metres = box(Vec3(-0.2, 0.0, -0.15), Vec3(0.25, 1.6, 0.1));
+  const RenderOptions options = flatBackdrop();
+  const auto silhouette = [&](const Vec3& offset, double scale) {
+    RenderScene scene;
+    scene.body = metres;
+    for (Vec3& v : scene.body.vertices) v = scale * v + offset;
+    return drawnBox(renderScene(scene, frameView(View::ThreeQuarter, scene.body.vertices, 120, 160), options),
+                    options.backgroundTop);
+  };
+  const test::PixelBox reference = silhouette(Vec3::Zero(), 1.0);
+  for (const auto& [offset, scale] : {std::pair<Vec3, double>{Vec3::Zero(), 1000.0}, {Vec3(1e4, -3e3, 7e3), 1.0}}) {
+    const test::PixelBox moved = silhouette(offset, scale);
+    EXPECT_NEAR(moved.minX, reference.minX, 1);
+    EXPECT_NEAR(moved.maxX, reference.maxX, 1);
+    EXPECT_NEAR(moved.minY, reference.minY, 1);
+    EXPECT_NEAR(moved.maxY, reference.maxY, 1);
+  }
+}
+
 TEST(RenderScene, BodySilhouetteMatchesItsProjectedBounds) {
   const TriMesh* body = meanAllBody();
   if (!body) GTEST_SKIP() << "shared body missing under " << SEAMSTER_SHARED_DATA;
