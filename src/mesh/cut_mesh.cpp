@@ -1,6 +1,5 @@
 #include "seamster/mesh/cut_mesh.h"
 
-#include <cstdint>
 #include <map>
 #include <numeric>
 #include <set>
