@@ -31,8 +31,8 @@ void BM_TenPanelSkirt1000FramesImplicitEuler(benchmark::State& state) {
   runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)));
 }
 
-BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Arg(10)->Arg(20)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -6,7 +6,7 @@ set output out
 set multiplot layout 1,2 title 'Speed against error (reference: implicit Euler, 16x smaller step, CG 1e-9)'
 set logscale xy
 set grid
-set key top right
+set key bottom left
 set xlabel 'CPU time for the run (s)'
 set ylabel 'vertex RMS distance to reference at frame 15 (mm)'
 plot in using (strcol(1) eq 'implicit-euler' ? $7 : 1/0):($8 > 0 ? $8 : 1/0) with points pt 7 ps 1.5 title 'implicit Euler (substeps, tol)', \

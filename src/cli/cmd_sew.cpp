@@ -13,7 +13,7 @@
 #include "seamster/io/atomic_file.h"
 #include "seamster/io/body_import.h"
 #include "seamster/io/garment_export.h"
-#include "seamster/io/pattern_json.h"
+#include "seamster/io/garmentcode.h"
 #include "seamster/mesh/mesh_pattern.h"
 #include "seamster/sim/body_collider.h"
 #include "seamster/sim/garment_measures.h"
@@ -91,7 +91,7 @@ int runSew(const CommandArgs& argv) {
   const int maxFrames = args.integer("max-frames", 600);
   if (threads < 1 || maxFrames < 1) throw UsageError("--threads and --max-frames must be at least 1");
 
-  const PatternLoad load = loadPattern(file);
+  const PatternLoad load = loadAnyPattern(file);  // Seamster or GarmentCode (imported on the fly)
   for (const Diagnostic& d : load.diagnostics.items()) std::cerr << formatDiagnostic(d, file) << "\n";
   if (!load.document) return kExitInvalidInput;
   const PatternDocument& doc = *load.document;

@@ -213,12 +213,12 @@ FramePtr Solver::step() {
     ok = true;
     long steps = next->steps;
     long efficiency = next->sewingEfficiencySteps;
-    for (int k = 0; k < s.substeps && ok; ++k) {
+    for (int k = 0; k < s.substeps; ++k) {
       s.timeStep(h, gravity, k + 1 == s.substeps);
       ++steps;
       if (efficiency < 0 && s.meanGap() < kEfficiencyFraction * s.startGap) efficiency = steps;
-      ok = s.healthy();
     }
+    ok = s.healthy();  // once a frame: a NaN or blow-up inside the frame survives to its end, and it is rolled back
     if (ok) {
       next->steps = steps;
       next->sewingEfficiencySteps = efficiency;
