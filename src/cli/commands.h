@@ -23,6 +23,7 @@ int runMannequin(const CommandArgs& args);
 int runBlock(const CommandArgs& args);
 int runImport(const CommandArgs& args);
 int runFormat(const CommandArgs& args);
+int runSewBatch(const CommandArgs& args);
 int runMeasure(const CommandArgs& args);
 
 }  // namespace seamster::cli

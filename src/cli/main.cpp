@@ -14,6 +14,7 @@ const Command kCommands[] = {
     {"info", "summarise a pattern: panels, areas, perimeters, seams and their length mismatch", runInfo},
     {"mesh", "triangulate the panels, pair the seams, report quality; smooth, subdivide, export", runMesh},
     {"sew", "sew a pattern into a 3D garment on its body or obstacles; report, series and export", runSew},
+    {"sew-batch", "sew many patterns, one folder each, with a summary table and previews", runSewBatch},
     {"render", "render a shaded preview (PNG) of a garment on a body, headless", runRender},
     {"mannequin", "build the parametric A-pose mannequin for a size and write it as OBJ", runMannequin},
     {"block", "draft a basic block (skirt, bodice, sleeve, dress, trousers) for a size", runBlock},
