@@ -12,12 +12,13 @@ constexpr double kContactSlack = 1e-4;
 
 void respondToColliders(ClothState& state, const ClothModel& model, const std::vector<ColliderPtr>& colliders,
                         double offset, double h, const std::vector<char>& pinned,
-                        const std::vector<double>* filterPressed, ContactSet& contacts, WorkerPool& pool) {
+                        const std::vector<double>* filterPressed, const std::vector<char>& nearColliders,
+                        ContactSet& contacts, WorkerPool& pool) {
   pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
       contacts.touching[v] = 0;
       contacts.pressed[v] = filterPressed ? (*filterPressed)[v] : 0.0;
-      if (pinned[v]) continue;
+      if (pinned[v] || !nearColliders[v]) continue;
       for (const ColliderPtr& c : colliders) {
         const SurfaceSample s = c->sample(state.x[v]);
         if (s.distance >= offset + kContactSlack) continue;
@@ -39,6 +40,20 @@ void respondToColliders(ClothState& state, const ClothModel& model, const std::v
         if (speed > 0.0) vel -= std::min(1.0, model.friction[v] * removed / speed) * tangential;
         contacts.pressed[v] = removed;
       }
+    }
+  });
+}
+
+void nearColliderMask(const ClothState& state, const std::vector<ColliderPtr>& colliders, double offset,
+                      double frameTime, std::vector<char>& near, WorkerPool& pool) {
+  constexpr double kReachMargin = 0.02;  // m, beyond what the current velocity carries a vertex in a frame
+  near.resize(state.x.size());
+  pool.parallelFor(static_cast<int>(state.x.size()), [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      const double reach = offset + kReachMargin + 2.0 * state.v[v].norm() * frameTime;
+      near[v] = 0;
+      for (const ColliderPtr& c : colliders)
+        if (c->sample(state.x[v]).distance < reach) near[v] = 1;
     }
   });
 }

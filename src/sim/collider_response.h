@@ -11,9 +11,17 @@
 namespace seamster::sim {
 
 /// `filterPressed` (may be null): normal velocity the integrator's constraint filter already withheld.
+/// `nearColliders`: #V, vertices that may reach a collider this frame (nearColliderMask); the rest are skipped.
 void respondToColliders(ClothState& state, const ClothModel& model, const std::vector<ColliderPtr>& colliders,
                         double offset, double h, const std::vector<char>& pinned,
-                        const std::vector<double>* filterPressed, ContactSet& contacts, WorkerPool& pool);
+                        const std::vector<double>* filterPressed, const std::vector<char>& nearColliders,
+                        ContactSet& contacts, WorkerPool& pool);
+
+/// At a frame's start: which vertices could come within the offset of a collider during the frame, i.e.
+/// whose distance is under offset + 2 cm + 2·|v|·frameTime. Collider queries are the dearest part of a
+/// substep on a body (a distance-field lookup per vertex per substep), so the others skip them.
+void nearColliderMask(const ClothState& state, const std::vector<ColliderPtr>& colliders, double offset,
+                      double frameTime, std::vector<char>& near, WorkerPool& pool);
 
 /// Before the first step: moves every vertex lying inside a collider's offset surface out along the
 /// gradient. Returns how many moved and the deepest penetration (m).

@@ -90,6 +90,7 @@ class SolverState {
   int drapingFrames = 0;
   double startGap = 0.0;
   std::vector<Solver::EdgeRest> edges;
+  std::vector<char> nearColliders;  ///< this frame's vertices within reach of a collider
 
   double meanGap() const {
     if (model.seamPairs.empty()) return 0.0;
@@ -120,7 +121,8 @@ class SolverState {
       xpbd->step(state, in, h);
     }
     if (setup.collision.selfCollision && lastOfFrame) selfCollision.resolve(state, welds, pool);
-    respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed, contacts, pool);
+    respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed,
+                       nearColliders, contacts, pool);
     welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
     welds.enforce(state, model.mass, pinned);
   }
@@ -213,6 +215,8 @@ FramePtr Solver::step() {
     ok = true;
     long steps = next->steps;
     long efficiency = next->sewingEfficiencySteps;
+    nearColliderMask(s.state, s.setup.colliders, s.setup.collision.skinOffset, s.setup.integrator.frameTime,
+                     s.nearColliders, s.pool);
     for (int k = 0; k < s.substeps; ++k) {
       s.timeStep(h, gravity, k + 1 == s.substeps);
       ++steps;
