@@ -53,7 +53,4 @@ Seam dart(const std::string& name, const std::string& panel, int legA, int legB)
 /// than deep) plus a clearance so that no panel starts inside the body.
 inline double placementDepth(double girth_mm) { return 0.85 * girth_mm / (2.0 * std::numbers::pi) + 40.0; }
 
-/// The point a fraction t of the way from a to b.
-inline Vec2 lerp(const Vec2& a, const Vec2& b, double t) { return a + t * (b - a); }
-
 }  // namespace seamster::blocks

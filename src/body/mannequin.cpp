@@ -14,8 +14,6 @@ namespace seamster {
 namespace {
 
 using mannequin::BodyShape;
-using mannequin::Ellipsoid;
-using mannequin::Limb;
 using mannequin::TorsoSection;
 
 constexpr double kPi = std::numbers::pi;
