@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "seamster/body/distance_field.h"
 #include "seamster/io/body_import.h"
@@ -50,6 +51,8 @@ TEST(Scenes, FiveSpringSewingRoundsTheSeamWhereTheConstraintMethodCreasesIt) {
     for (const SeamPairing& seam : s.seams) sum += meanSeamDihedral(solver, *f, seam);
     dihedral[method == SewingMethod::FiveSpring ? 0 : 1] = sum / static_cast<double>(s.seams.size());
   }
+  ::testing::Test::RecordProperty("dihedral_five_spring_rad", std::to_string(dihedral[0]));
+  ::testing::Test::RecordProperty("dihedral_constraint_rad", std::to_string(dihedral[1]));
   // Four flat faces closing into a tube must turn 360° in total; the constraint method puts all of it at
   // the four seams (dihedral near 90°), five springs ask the seam to be flat and spread the turn.
   EXPECT_GT(dihedral[0], dihedral[1] + 0.3) << "five-spring " << dihedral[0] << " rad, constraint " << dihedral[1];
