@@ -30,6 +30,8 @@ constexpr double kExactBandCells = 2.0;
 // Empty margin of the grid around the body, so cloth a few centimetres off the skin is inside it.
 constexpr double kMarginMetres = 0.03;
 constexpr double kDefaultCellsPerHeight = 340.0;
+// 2·10⁸ nodes take 2.8 GB while building (14 bytes a node): a 1 mm cell on a whole body.
+constexpr double kMaxNodes = 2e8;
 
 Point3 toCgal(const Vec3& p) { return {p.x(), p.y(), p.z()}; }
 
@@ -183,13 +185,19 @@ DistanceField DistanceField::build(const TriMesh& body, double cellSize) {
   }
   const double margin = std::max(kMarginMetres, (kExactBandCells + 1.0) * h);
   field.origin_ = lo - Vec3::Constant(margin);
+  double nodes = 1.0;
+  for (int a = 0; a < 3; ++a) nodes *= std::ceil((hi[a] - lo[a] + 2 * margin) / h) + 1;
+  if (!(nodes <= kMaxNodes))
+    throw std::invalid_argument("distance field: a cell of " + std::to_string(h) + " m needs " +
+                                std::to_string(nodes) + " grid nodes (at most " + std::to_string(kMaxNodes) +
+                                "); use a larger cell");
   for (int a = 0; a < 3; ++a)
     field.counts_[a] = static_cast<int>(std::ceil((hi[a] - lo[a] + 2 * margin) / h)) + 1;
   const Eigen::Vector3i n = field.counts_;
   const std::size_t total = static_cast<std::size_t>(n.x()) * n.y() * n.z();
 
-  // Per node during the build: the closest triangle found so far, its unsigned distance and the
-  // side (10 bytes a node with the final values; the ids and flags are freed after the build).
+  // Per node during the build: the closest triangle found so far, its unsigned distance, the side
+  // and whether it is exact (10 bytes a node, freed after the build; the field keeps 4).
   enum Side : std::uint8_t { kUnknown, kOutside, kInside };
   std::vector<int> nearest(total, -1);
   std::vector<float> unsignedDistance(total, std::numeric_limits<float>::max());

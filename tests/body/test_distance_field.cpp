@@ -141,6 +141,7 @@ TEST(DistanceField, NonFinitePointsGiveNaNNotACrash) {
 TEST(DistanceField, RejectsEmptyMeshAndNegativeCell) {
   EXPECT_THROW(DistanceField::build(TriMesh{}), std::invalid_argument);
   EXPECT_THROW(DistanceField::build(test::icosphere(1, 1), -1.0), std::invalid_argument);
+  EXPECT_THROW(DistanceField::build(test::icosphere(1, 1), 1e-5), std::invalid_argument);  // 10¹⁵ nodes
 }
 
 TEST(DistanceField, BodyGridMatchesExactNearTheSkin) {

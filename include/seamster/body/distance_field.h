@@ -22,8 +22,9 @@ class DistanceField {
   DistanceField() = default;
 
   /// Signed distance grid of a closed, outward-oriented mesh (metres). cellSize 0 picks ~h/340 of the
-  /// body's height h (5 mm for a 1.7 m body). Throws std::invalid_argument for an empty mesh or a
-  /// negative cell size.
+  /// body's height h (5 mm for a 1.7 m body). Throws std::invalid_argument for an empty mesh, a
+  /// negative cell size, a cell so small the grid would pass 2·10⁸ nodes, or a mesh that is not a
+  /// consistently oriented manifold.
   static DistanceField build(const TriMesh& body, double cellSize = 0.0);
 
   /// Signed distance in metres, negative inside; trilinear inside the grid, distance to the grid's
