@@ -19,6 +19,12 @@ TEST(CrossSection, BoxSectionIsItsRectangle) {
   EXPECT_NEAR(loopMaxX(loops[0]), 0.2, 1e-12);
   EXPECT_TRUE(loopCentroid(loops[0]).isApprox(Vec3(0, 0.9, 0), 1e-12));
   EXPECT_TRUE(transverseSection(box, 2.0).empty());
+  // Planes through vertices: those count as in front, so the top face gives its rim and the bottom
+  // face (every vertex in front) nothing.
+  const std::vector<SectionLoop> top = transverseSection(box, 1.7);
+  ASSERT_EQ(top.size(), 1u);
+  EXPECT_NEAR(loopLength(top[0]), 1.2, 1e-12);
+  EXPECT_TRUE(transverseSection(box, 0.0).empty());
 }
 
 TEST(CrossSection, SphereSectionIsAPolygonInsideItsCircle) {
