@@ -15,6 +15,9 @@
 #include "measurements_dock.h"
 #include "mesh_preview.h"
 #include "properties_dock.h"
+#include "garment_view_3d.h"
+#include "plots_dock.h"
+#include "sewing_dock.h"
 #include "seams_dock.h"
 #include "seamster/pattern/panel_geometry.h"
 
@@ -34,10 +37,18 @@ QString diagnosticsText(const Diagnostics& d, const QString& file) {
 }  // namespace
 
 MainWindow::MainWindow(DocumentSession& session, QWidget* parent)
-    : QMainWindow(parent), session_(session), view_(new PatternView(session, this)), cursorLabel_(new QLabel(this)) {
-  setCentralWidget(view_);
+    : QMainWindow(parent),
+      session_(session),
+      view_(new PatternView(session, this)),
+      tabs_(new QTabWidget(this)),
+      view3d_(new GarmentView3D(this)),
+      cursorLabel_(new QLabel(this)) {
+  tabs_->addTab(view_, tr("Pattern"));
+  tabs_->addTab(view3d_, tr("3D"));
+  setCentralWidget(tabs_);
   buildDocks();
   buildActions();
+  buildSewing();
   statusBar()->addPermanentWidget(cursorLabel_);
   connect(view_, &PatternView::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t); });
   connect(view_, &PatternView::cursorMoved, this, [this](double x, double y) {
@@ -193,6 +204,47 @@ void MainWindow::buildActions() {
   viewMenu_->addSeparator();
   for (QDockWidget* dock : std::initializer_list<QDockWidget*>{properties_, seams_, measurements_, mesh_, log_})
     viewMenu_->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::buildSewing() {
+  sewing_ = new SewingDock(session_, *view3d_, this);
+  addDockWidget(Qt::RightDockWidgetArea, sewing_);
+  tabifyDockWidget(properties_, sewing_);
+  properties_->raise();
+  connect(sewing_, &SewingDock::message, log_, &LogDock::append);
+  plots_ = new PlotsDock(sewing_->controller(), this);
+  addDockWidget(Qt::BottomDockWidgetArea, plots_);
+  tabifyDockWidget(log_, plots_);
+  log_->raise();
+  QMenu* sew = menuBar()->addMenu(tr("&Sew"));
+  QToolBar* bar = addToolBar(tr("Sewing"));
+  bar->setObjectName("sewing-toolbar");
+  bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  for (QAction* a : {sewing_->sewAction(), sewing_->pauseAction(), sewing_->stepAction(), sewing_->resetAction(),
+                     sewing_->stopAction()}) {
+    sew->addAction(a);
+    bar->addAction(a);
+  }
+  // The garment is placed around the body the first time the 3D view is shown.
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
+    if (index == 1 && sewing_->scene().mesh.vertexCount() == 0) sewing_->prepare();
+  });
+  connect(sewing_->sewAction(), &QAction::triggered, this, [this] { showTab(1); });
+  viewMenu_->addSeparator();
+  const auto add3d = [this](const QString& text, const QString& key, auto slot) {
+    QAction* a = viewMenu_->addAction(text);
+    a->setShortcut(QKeySequence(key));
+    connect(a, &QAction::triggered, this, [this, slot] {
+      showTab(1);
+      slot();
+    });
+  };
+  add3d(tr("3D &Front"), tr("Ctrl+1"), [this] { view3d_->setView(ViewDirection::Front); });
+  add3d(tr("3D &Side"), tr("Ctrl+2"), [this] { view3d_->setView(ViewDirection::Side); });
+  add3d(tr("3D &Back"), tr("Ctrl+3"), [this] { view3d_->setView(ViewDirection::Back); });
+  add3d(tr("3D F&it"), tr("Ctrl+4"), [this] { view3d_->fit(); });
+  viewMenu_->addAction(sewing_->toggleViewAction());
+  viewMenu_->addAction(plots_->toggleViewAction());
 }
 
 void MainWindow::updateTitle() {

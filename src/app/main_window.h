@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
+#include <QTabWidget>
 
 #include "document_session.h"
 #include "pattern_view.h"
@@ -18,6 +19,9 @@ class SeamsDock;
 class PropertiesDock;
 class MeshPreview;
 class MeasurementsDock;
+class GarmentView3D;
+class SewingDock;
+class PlotsDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -31,6 +35,11 @@ class MainWindow : public QMainWindow {
   LogDock& logDock() { return *log_; }
   MeshPreview& meshPreview() { return *mesh_; }
   MeasurementsDock& measurementsDock() { return *measurements_; }
+  GarmentView3D& view3d() { return *view3d_; }
+  SewingDock& sewingDock() { return *sewing_; }
+  PlotsDock& plotsDock() { return *plots_; }
+  /// Shows the 2D pattern (0) or the 3D garment (1).
+  void showTab(int index) { tabs_->setCurrentIndex(index); }
 
   /// Opens a file; on failure shows the validator's messages and keeps the current document.
   bool openFile(const QString& path);
@@ -44,6 +53,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildActions();
   void buildDocks();
+  void buildSewing();
   void updateTitle();
   void rememberRecent(const QString& path);
   void rebuildRecentMenu();
@@ -60,6 +70,10 @@ class MainWindow : public QMainWindow {
   LogDock* log_ = nullptr;
   MeshPreview* mesh_ = nullptr;
   MeasurementsDock* measurements_ = nullptr;
+  QTabWidget* tabs_;
+  GarmentView3D* view3d_;
+  SewingDock* sewing_ = nullptr;
+  PlotsDock* plots_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QActionGroup* tools_ = nullptr;

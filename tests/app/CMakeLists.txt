@@ -24,3 +24,7 @@ seamster_app_test(test_app_session)
 seamster_app_test(test_app_editor)
 seamster_app_test(test_app_crash_recovery)
 add_dependencies(test_app_crash_recovery seamster)
+seamster_app_test(test_app_view3d)
+seamster_app_test(test_app_sewing)
+# Three sewing runs of the skirt on a shared, loaded machine take minutes.
+set_tests_properties(test_app_sewing PROPERTIES TIMEOUT 900)

@@ -1,0 +1,42 @@
+// The Plots dock: the per-frame measures of the thesis's sewing figures (§4.6, Figures 4.19–4.24) against
+// the frame, growing live as the solver runs: structural and bending energy, the average sewing force,
+// the seam gap (mean and largest) and the fraction of vertices still moving. Exports as a PNG.
+#pragma once
+
+#include <QDockWidget>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <vector>
+
+#include "sewing_controller.h"
+
+namespace seamster::app {
+
+class PlotsDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  PlotsDock(SewingController& controller, QWidget* parent = nullptr);
+
+  /// Points plotted so far (one per frame).
+  int pointCount() const { return static_cast<int>(shown_); }
+  /// The four charts as one picture.
+  bool exportImage(const QString& path);
+
+ private:
+  struct Chart {
+    QChartView* view;
+    std::vector<QLineSeries*> series;
+    double yMax = 0.0;
+  };
+  Chart makeChart(const QString& title, const QString& unit, const QStringList& names);
+  void refresh();
+
+  SewingController& controller_;
+  QWidget* grid_;
+  std::vector<Chart> charts_;
+  std::size_t shown_ = 0;
+  int xMax_ = 1;
+};
+
+}  // namespace seamster::app
