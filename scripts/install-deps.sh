@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev libgl-dev libglx-mesa0 libgl1-mesa-dri
   libcgal-dev libfcl-dev libassimp-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libpng-dev
-  xvfb xauth python3 python3-jsonschema
+  xvfb xauth python3 python3-jsonschema gnuplot-nox
 )
 
 missing=()
