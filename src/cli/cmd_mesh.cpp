@@ -6,6 +6,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "args.h"
 #include "commands.h"
 #include "seamster/io/garment_export.h"
@@ -19,54 +21,33 @@
 namespace seamster::cli {
 namespace {
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string jsonNumber(double x) {
-  if (!std::isfinite(x)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
-
+// The report as JSON; nlohmann writes non-finite numbers as null, so no NaN reaches a file.
 std::string reportJson(const MeshReport& r, const MeshOptions& o, const std::string& subdivision) {
-  std::ostringstream s;
-  s << "{\n  \"options\": {\"edge_length_mm\": " << jsonNumber(o.edgeLength_mm)
-    << ", \"min_angle_deg\": " << jsonNumber(o.minAngle_deg) << ", \"relax\": " << o.relaxIterations
-    << ", \"smooth\": " << o.smoothIterations << ", \"lambda\": " << jsonNumber(o.smoothLambda)
-    << ", \"subdivide\": " << (subdivision.empty() ? "null" : jsonString(subdivision)) << "},\n  \"panels\": [";
-  for (std::size_t i = 0; i < r.panels.size(); ++i) {
-    const PanelReport& p = r.panels[i];
-    s << (i ? "," : "") << "\n    {\"name\": " << jsonString(p.name) << ", \"vertices\": " << p.vertices
-      << ", \"triangles\": " << p.triangles << ", \"quality_mean\": " << jsonNumber(p.quality.mean)
-      << ", \"quality_min\": " << jsonNumber(p.quality.min)
-      << ", \"min_angle_deg\": " << jsonNumber(p.quality.minAngle_deg) << "}";
-  }
-  s << "\n  ],\n  \"seams\": [";
-  for (std::size_t i = 0; i < r.seams.size(); ++i) {
-    const SeamReport& m = r.seams[i];
-    s << (i ? "," : "") << "\n    {\"name\": " << jsonString(m.name) << ", \"kind\": " << jsonString(toString(m.kind))
-      << ", \"length_a_mm\": " << jsonNumber(m.lengthA_mm) << ", \"length_b_mm\": " << jsonNumber(m.lengthB_mm)
-      << ", \"mismatch_pct\": " << jsonNumber(m.mismatch_pct) << ", \"vertices_a\": " << m.verticesA
-      << ", \"vertices_b\": " << m.verticesB << "}";
-  }
-  s << "\n  ],\n  \"totals\": {\"vertices\": " << r.vertices << ", \"triangles\": " << r.triangles
-    << ", \"seam_pairs\": " << r.seamPairs << ", \"junctions\": " << r.junctions << "}\n}\n";
-  return s.str();
+  nlohmann::json j;
+  j["options"] = {{"edge_length_mm", o.edgeLength_mm}, {"min_angle_deg", o.minAngle_deg},
+                  {"relax", o.relaxIterations},         {"smooth", o.smoothIterations},
+                  {"lambda", o.smoothLambda},           {"subdivide", nullptr}};
+  if (!subdivision.empty()) j["options"]["subdivide"] = subdivision;
+  j["panels"] = nlohmann::json::array();
+  for (const PanelReport& p : r.panels)
+    j["panels"].push_back({{"name", p.name},
+                           {"vertices", p.vertices},
+                           {"triangles", p.triangles},
+                           {"quality_mean", p.quality.mean},
+                           {"quality_min", p.quality.min},
+                           {"min_angle_deg", p.quality.minAngle_deg}});
+  j["seams"] = nlohmann::json::array();
+  for (const SeamReport& m : r.seams)
+    j["seams"].push_back({{"name", m.name},
+                          {"kind", toString(m.kind)},
+                          {"length_a_mm", m.lengthA_mm},
+                          {"length_b_mm", m.lengthB_mm},
+                          {"mismatch_pct", m.mismatch_pct},
+                          {"vertices_a", m.verticesA},
+                          {"vertices_b", m.verticesB}});
+  j["totals"] = {{"vertices", r.vertices}, {"triangles", r.triangles}, {"seam_pairs", r.seamPairs},
+                 {"junctions", r.junctions}};
+  return j.dump(2) + "\n";
 }
 
 }  // namespace
