@@ -7,17 +7,16 @@ cli="$build/src/cli/seamster-cli"
 out=out/demo
 mkdir -p "$out"
 echo "== validate the example patterns"
-"$cli" validate patterns/*.json
-echo
-echo "== the two-panel skirt"
+"$cli" validate patterns/*.json patterns/*/*.json
+echo; echo "== the two-panel skirt"
 "$cli" info patterns/skirt_two_panel.json
-has() { "$cli" --help | grep -q "^  $1 "; }
-if has mesh; then
-  echo; echo "== mesh it at 10 mm"
-  "$cli" mesh patterns/skirt_two_panel.json --edge-length 10 --out "$out/skirt_mesh.obj" --report "$out/skirt_mesh.json"
-fi
-if has sew; then
-  echo; echo "== sew it"
-  "$cli" sew patterns/skirt_two_panel.json --out "$out/skirt.glb" --report "$out/skirt_sew.json" --series "$out/skirt_series.csv"
-fi
+echo; echo "== mesh it at 10 mm"
+"$cli" mesh patterns/skirt_two_panel.json --edge-length 10 --out "$out/skirt_mesh.glb" --report "$out/skirt_mesh.json"
+echo; echo "== sew a skirt onto the default size-38 mannequin (25 mm particles for a quick demo)"
+"$cli" sew patterns/scenes/skirt_two_panel_on_body.json --edge-length 25 --out "$out/skirt.glb" \
+  --report "$out/skirt_sew.json" --series "$out/skirt_series.csv"
+echo; echo "== render previews"
+for view in front side; do
+  "$cli" render "$out/skirt.glb" --body bodies/mannequin_size38.obj --view "$view" --out "$out/skirt_$view.png"
+done
 echo; echo "Results in $out/"
