@@ -38,6 +38,26 @@ Vec3 barycentric(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
   return Vec3(1.0 - y - z, y, z);
 }
 
+// Parameters (s, t) of the closest points p1 + s(q1 − p1) and p2 + t(q2 − p2) of two segments (Ericson,
+// Real-Time Collision Detection §5.1.9). Parallel segments get s = 0, an end: their proximity is a vertex's.
+std::pair<double, double> closestSegmentParameters(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  if (!(a > 0.0) || !(e > 0.0)) return {0.0, 0.0};  // a degenerate edge has no interior
+  const double c = d1.dot(r), b = d1.dot(d2);
+  const double denom = a * e - b * b;
+  double s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < 0.0) {
+    t = 0.0;
+    s = std::clamp(-c / a, 0.0, 1.0);
+  } else if (t > 1.0) {
+    t = 1.0;
+    s = std::clamp((b - c) / a, 0.0, 1.0);
+  }
+  return {s, t};
+}
+
 }  // namespace
 
 SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
@@ -59,6 +79,17 @@ SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
     partners_[p.a].push_back(p.b);
     partners_[p.b].push_back(p.a);
   }
+  for (int i = 0; i < model.springs.structuralEnd; ++i) edges_.push_back({model.springs.a[i], model.springs.b[i]});
+  edgeContacts_.assign(edges_.size(), {});
+  inverseMass_.resize(static_cast<size_t>(model.vertexCount()));
+  for (int v = 0; v < model.vertexCount(); ++v) inverseMass_[v] = 1.0 / model.mass[v];
+  for (int v : setup.pinned) inverseMass_[v] = 0.0;
+}
+
+bool SelfCollision::joined(int a, int b, const SeamWelds& welds) const {
+  if (welds.root(a) == welds.root(b)) return true;
+  const auto& partners = partners_[a];
+  return std::find(partners.begin(), partners.end(), b) != partners.end();
 }
 
 std::int64_t SelfCollision::cellKey(int i, int j, int k) const {
@@ -68,6 +99,11 @@ std::int64_t SelfCollision::cellKey(int i, int j, int k) const {
 }
 
 int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
+  const int pushed = resolveVertexTriangle(state, welds, pool);
+  return pushed + resolveEdgeEdge(state, welds, pool);
+}
+
+int SelfCollision::resolveVertexTriangle(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
   const auto cellOf = [&](double x) { return static_cast<int>(std::floor(x / cell_)); };
   entries_.clear();
   for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
@@ -88,15 +124,10 @@ int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool
       const Vec3& p = state.x[v];
       const std::int64_t key = cellKey(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()));
       auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(key, -1));
-      const int rootV = welds.root(v);
       for (; it != entries_.end() && it->first == key; ++it) {
         const Triangle& tri = triangles_[it->second];
         if (!mayTouch_[vertexPanel_[v] * panelCount_ + trianglePanel_[it->second]]) continue;
-        if (welds.root(tri[0]) == rootV || welds.root(tri[1]) == rootV || welds.root(tri[2]) == rootV) continue;
-        const auto& partners = partners_[v];
-        if (std::any_of(partners.begin(), partners.end(),
-                        [&](int q) { return q == tri[0] || q == tri[1] || q == tri[2]; }))
-          continue;
+        if (joined(v, tri[0], welds) || joined(v, tri[1], welds) || joined(v, tri[2], welds)) continue;
         const Vec3& a = state.x[tri[0]];
         const Vec3& b = state.x[tri[1]];
         const Vec3& c = state.x[tri[2]];
@@ -130,6 +161,86 @@ int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool
         state.v[v] -= 0.5 * approach * dir;
         for (int k = 0; k < 3; ++k) state.v[tri[k]] += 0.5 * approach * w[k] * dir;
       }
+      ++pushed;
+    }
+  }
+  return pushed;
+}
+
+int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
+  const auto cellOf = [&](double x) { return static_cast<int>(std::floor(x / cell_)); };
+  const int ne = static_cast<int>(edges_.size());
+  // Each edge is hashed into the cells its box grown by the thickness covers; an edge then looks only in
+  // the cells its own box covers: a closest point within the thickness lies in one of them.
+  edgeEntries_.clear();
+  for (int e = 0; e < ne; ++e) {
+    const Vec3& p = state.x[edges_[e][0]];
+    const Vec3& q = state.x[edges_[e][1]];
+    const Vec3 lo = p.cwiseMin(q).array() - thickness_, hi = p.cwiseMax(q).array() + thickness_;
+    for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
+      for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
+        for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) edgeEntries_.emplace_back(cellKey(i, j, k), e);
+  }
+  std::sort(edgeEntries_.begin(), edgeEntries_.end());
+  const double thickness2 = thickness_ * thickness_;
+  // Detection in parallel, each edge listing the later edges it is too close to; the response after, in edge
+  // order, so the result does not depend on the thread count.
+  pool.parallelFor(ne, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      std::vector<int>& found = edgeContacts_[e];
+      found.clear();
+      const auto [a0, a1] = edges_[e];
+      const Vec3 &p = state.x[a0], &q = state.x[a1];
+      const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+      for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
+        for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
+          for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) {
+            const std::int64_t key = cellKey(i, j, k);
+            auto it = std::lower_bound(edgeEntries_.begin(), edgeEntries_.end(), std::make_pair(key, e));
+            for (; it != edgeEntries_.end() && it->first == key; ++it) {
+              const int f = it->second;
+              if (f == e) continue;
+              const auto [b0, b1] = edges_[f];
+              if (!mayTouch_[vertexPanel_[a0] * panelCount_ + vertexPanel_[b0]]) continue;
+              if (joined(a0, b0, welds) || joined(a0, b1, welds) || joined(a1, b0, welds) || joined(a1, b1, welds))
+                continue;
+              const auto [s, t] = closestSegmentParameters(p, q, state.x[b0], state.x[b1]);
+              if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;  // an end: vertex–triangle's case
+              const Vec3 gap = (p + s * (q - p)) - (state.x[b0] + t * (state.x[b1] - state.x[b0]));
+              if (gap.squaredNorm() < thickness2) found.push_back(f);
+            }
+          }
+      // The search starts at edge e in every cell, so only later edges are listed; one pair may share cells.
+      std::sort(found.begin(), found.end());
+      found.erase(std::unique(found.begin(), found.end()), found.end());
+    }
+  });
+  int pushed = 0;
+  for (int e = 0; e < ne; ++e) {
+    for (int f : edgeContacts_[e]) {
+      const std::array<int, 4> v = {edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]};
+      const auto [s, t] = closestSegmentParameters(state.x[v[0]], state.x[v[1]], state.x[v[2]], state.x[v[3]]);
+      if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;  // an earlier push moved them apart
+      // Closest-point weights: the gap is Σ w_i x_i.
+      const std::array<double, 4> w = {1.0 - s, s, -(1.0 - t), -t};
+      Vec3 gap = Vec3::Zero();
+      for (int i = 0; i < 4; ++i) gap += w[i] * state.x[v[i]];
+      const double d = gap.norm();
+      if (d >= thickness_) continue;
+      // Touching edges have no gap direction: push along their common normal instead.
+      Vec3 dir = d > 1e-9 ? gap : Vec3((state.x[v[1]] - state.x[v[0]]).cross(state.x[v[3]] - state.x[v[2]]));
+      const double length = dir.norm();
+      double weight = 0.0;  // Σ w_i² / m_i: a push λ along dir moves the gap by exactly λ
+      for (int i = 0; i < 4; ++i) weight += w[i] * w[i] * inverseMass_[v[i]];
+      if (!(length > 0.0) || !std::isfinite(length) || !(weight > 0.0)) continue;
+      dir /= length;
+      const double push = (thickness_ - d) / weight;
+      for (int i = 0; i < 4; ++i) state.x[v[i]] += push * w[i] * inverseMass_[v[i]] * dir;
+      Vec3 relative = Vec3::Zero();
+      for (int i = 0; i < 4; ++i) relative += w[i] * state.v[v[i]];
+      const double approach = relative.dot(dir);
+      if (approach < 0.0)
+        for (int i = 0; i < 4; ++i) state.v[v[i]] -= approach / weight * w[i] * inverseMass_[v[i]] * dir;
       ++pushed;
     }
   }

@@ -6,8 +6,17 @@
 // position-level repulsion that conserves momentum). Only panel pairs listed as
 // able to touch are tested, and no vertex is pushed from a triangle it belongs to, is welded to or is to
 // be sewn to (its seam partners must be free to close the gap).
+//
+// Edge–edge proximity catches what vertex–triangle proximity cannot: two edges crossing past each other
+// with every vertex clear of the other cloth (Bridson et al. 2002 test edge pairs too). Each pair of edges
+// closer than the thickness at interior points of both is pushed apart along the line joining their
+// closest points; the correction is split over the four vertices by the closest-point weights and their
+// inverse masses, so the points at the closest parameters end one thickness apart and momentum is
+// conserved. Closest points at an edge's end are a vertex near an edge, which vertex–triangle proximity
+// already resolves. Edges sharing a vertex, a weld or a seam partner are never pushed apart.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -20,11 +29,15 @@ namespace seamster::sim {
 class SelfCollision {
  public:
   SelfCollision(const SimSetup& setup, const ClothModel& model);
-  /// Returns how many vertices were pushed.
+  /// Resolves vertex–triangle, then edge–edge proximity; returns how many pairs were pushed apart.
   int resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
 
  private:
   std::int64_t cellKey(int i, int j, int k) const;
+  int resolveVertexTriangle(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
+  int resolveEdgeEdge(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
+  /// True when two vertices must not be pushed apart: the same point, welded, or sewn to each other.
+  bool joined(int a, int b, const SeamWelds& welds) const;
 
   std::vector<Triangle> triangles_;
   std::vector<int> trianglePanel_, vertexPanel_;
@@ -35,6 +48,10 @@ class SelfCollision {
   std::vector<std::pair<std::int64_t, int>> entries_;  ///< (cell, triangle), sorted
   std::vector<std::vector<int>> contacts_;  ///< #V triangles each vertex is too close to
   std::vector<std::vector<int>> partners_;  ///< #V the vertices each vertex is sewn to
+  std::vector<std::array<int, 2>> edges_;    ///< every mesh edge once (the structural springs)
+  std::vector<double> inverseMass_;          ///< #V, 0 for pinned vertices
+  std::vector<std::pair<std::int64_t, int>> edgeEntries_;  ///< (cell, edge), sorted
+  std::vector<std::vector<int>> edgeContacts_;  ///< per edge, the later edges closer than the thickness
 };
 
 }  // namespace seamster::sim
