@@ -9,12 +9,14 @@
 #include "args.h"
 #include "commands.h"
 #include "seamster/body/distance_field.h"
+#include "seamster/body/landmarks.h"
 #include "seamster/core/units.h"
 #include "seamster/io/atomic_file.h"
 #include "seamster/io/body_import.h"
 #include "seamster/io/garment_export.h"
 #include "seamster/io/garmentcode.h"
 #include "seamster/mesh/mesh_pattern.h"
+#include "seamster/sim/arrangement.h"
 #include "seamster/sim/body_collider.h"
 #include "seamster/sim/garment_measures.h"
 #include "seamster/sim/garment_setup.h"
@@ -29,6 +31,8 @@ namespace fs = std::filesystem;
 const std::vector<OptionSpec> kSewOptions = {
     {"body", true, "body mesh to sew onto (OBJ, glTF, FBX, PLY, STL); default: the document's scene body"},
     {"no-body", false, "sew without a body (the document's obstacles still apply)"},
+    {"arrange", false, "place every panel on cylinders around the body's torso, arms and legs (automatic when "
+                       "no panel has a placement)"},
     {"out", true, "write the sewn garment (.glb, .gltf or .obj)"},
     {"report", true, "write the JSON run report"},
     {"series", true, "write the per-frame measures as CSV"},
@@ -124,6 +128,22 @@ int runSew(const CommandArgs& argv) {
     if (!body.body) return kExitInvalidInput;
     auto field = std::make_shared<const DistanceField>(DistanceField::build(body.body->mesh));
     setup.colliders.push_back(sim::makeBodyCollider(field));
+    // Pre-positioning (§3.5): on request, or when the document places no panel at all.
+    if (args.flag("arrange") || sim::hasNoPlacement(doc)) {
+      Diagnostics arrange;
+      const auto landmarks = findLandmarks(body.body->mesh, arrange);
+      const auto cylinders = landmarks ? sim::arrangementCylinders(body.body->mesh, *landmarks, arrange) : std::nullopt;
+      if (cylinders) sim::arrangePanels(setup, doc, *cylinders, {}, &arrange);
+      for (const Diagnostic& d : arrange.items())  // about the body, or (with a location) about a panel
+        std::cerr << formatDiagnostic(d, d.location.empty() ? bodyPath->string() : file) << "\n";
+      if (!cylinders) return kExitInvalidInput;
+      for (const Diagnostic& d : arrange.items())
+        if (d.severity == Severity::Warning) warnings.push_back(d.location + ": " + d.message);
+      warnings.push_back(std::string("panels placed on arrangement cylinders around the body (") +
+                         (args.flag("arrange") ? "--arrange" : "the document gives no placement") + ")");
+    }
+  } else if (args.flag("arrange")) {
+    throw UsageError("--arrange places panels around a body; it cannot be used without one");
   }
 
   setup.integrator = sim::defaultIntegratorSettings(method);

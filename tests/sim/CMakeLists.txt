@@ -1,5 +1,5 @@
 file(GLOB sim_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 seamster_test(NAME test_sim
   SOURCES ${sim_test_sources}
-  DEPS seamster::sim seamster::mesh seamster::io
+  DEPS seamster::sim seamster::mesh seamster::io seamster::assetio
   LABELS sim)
