@@ -36,7 +36,7 @@ const std::vector<OptionSpec> kSewOptions = {
     {"out", true, "write the sewn garment (.glb, .gltf or .obj)"},
     {"report", true, "write the JSON run report"},
     {"series", true, "write the per-frame measures as CSV"},
-    {"method", true, "integrator: implicit-euler (default, the reference), projective (fast) or xpbd"},
+    {"method", true, "integrator: implicit-euler (default, the reference) or xpbd (fast)"},
     {"sewing", true, "sewing springs: five-spring (default) or constraint"},
     {"edge-length", true, "mesh edge length in mm (default 10)"},
     {"max-frames", true, "frame limit (default 600; a frame is 1/30 s)"},
@@ -79,7 +79,7 @@ int runSew(const CommandArgs& argv) {
   sim::IntegratorKind method = sim::IntegratorKind::ImplicitEuler;
   if (const auto m = args.value("method")) {
     const auto parsed = sim::integratorKindFromString(*m);
-    if (!parsed) throw UsageError("unknown --method '" + *m + "' (implicit-euler, projective or xpbd)");
+    if (!parsed) throw UsageError("unknown --method '" + *m + "' (implicit-euler or xpbd)");
     method = *parsed;
   }
   sim::SewingMethod sewing = sim::SewingMethod::FiveSpring;
