@@ -134,11 +134,11 @@ int runSew(const CommandArgs& argv) {
       const auto landmarks = findLandmarks(body.body->mesh, arrange);
       const auto cylinders = landmarks ? sim::arrangementCylinders(body.body->mesh, *landmarks, arrange) : std::nullopt;
       if (cylinders) sim::arrangePanels(setup, doc, *cylinders, {}, &arrange);
-      for (const Diagnostic& d : arrange.items())  // about the body, or (with a location) about a panel
-        std::cerr << formatDiagnostic(d, d.location.empty() ? bodyPath->string() : file) << "\n";
-      if (!cylinders) return kExitInvalidInput;
-      for (const Diagnostic& d : arrange.items())
+      for (const Diagnostic& d : arrange.items()) {  // errors are about the body; warnings join the report's
         if (d.severity == Severity::Warning) warnings.push_back(d.location + ": " + d.message);
+        else std::cerr << formatDiagnostic(d, bodyPath->string()) << "\n";
+      }
+      if (!cylinders) return kExitInvalidInput;
       warnings.push_back(std::string("panels placed on arrangement cylinders around the body (") +
                          (args.flag("arrange") ? "--arrange" : "the document gives no placement") + ")");
     }

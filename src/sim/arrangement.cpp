@@ -269,6 +269,7 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
                    const ArrangeOptions& options, Diagnostics* diagnostics) {
   const std::vector<PanelSlot> slots = choosePanelSlots(doc, setup, cylinders);
   const int np = static_cast<int>(doc.panels.size());
+  std::array<std::array<double, 4>, 5> wrapped{};  // per cylinder and way of hanging, the panels' summed widths
   for (int p = 0; p < np; ++p) {
     const PanelSlot& slot = slots[p];
     const ArrangementCylinder& c = cylinders[slot.part];
@@ -290,6 +291,7 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
         hi = std::max(hi, setup.flat[v].dot(across));
       }
     if (top < bottom) continue;  // a panel without vertices
+    wrapped[static_cast<int>(slot.part)][static_cast<int>(slot.hang)] += hi - lo;
     if (hi - lo > 2.0 * kPi * r && diagnostics)
       diagnostics->warning("/panels/" + std::to_string(p),
                            "panel '" + doc.panels[p].name + "' is wider than the " + toString(slot.part) +
@@ -307,6 +309,18 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
         const double theta = slot.azimuth + (setup.flat[v].dot(across) - reference) / r;
         setup.positions[v] = c.at(theta, topDown + top - setup.flat[v].dot(up), r);
       }
+  }
+  // Panels wider together than the circumference overlap where they meet (a flared hem): sewing then starts
+  // from crossed layers, which cloth–cloth proximity cannot undo. Say so; a cone would fit them.
+  for (int part = 0; part < 5; ++part) {
+    const double circumference = 2.0 * kPi * (cylinders.parts[part].radius + options.offset);
+    for (double width : wrapped[part])
+      if (width > circumference && diagnostics)
+        diagnostics->warning("/panels", "panels hung side by side around the " +
+                                            std::string(toString(static_cast<BodyPart>(part))) + " are together " +
+                                            std::to_string(static_cast<int>(1e3 * width)) + " mm wide, more than the " +
+                                            std::to_string(static_cast<int>(1e3 * circumference)) +
+                                            " mm round cylinder: they overlap where they meet");
   }
   setup.touchingPanels = touchingPanelPairs(setup);
 }
