@@ -1,118 +1,133 @@
 #include "garment_view_3d.h"
 
 #include <QMouseEvent>
-#include <QSurfaceFormat>
+#include <QPainter>
 #include <QWheelEvent>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 #include "pattern_style.h"
+#include "ray_pick.h"
 
 namespace seamster::app {
 
 namespace {
 
-// Lambert with a headlight plus a little ambient, lit from either side: cloth has no inside to hide.
-constexpr const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in vec3 colour;
-uniform mat4 modelView;
-uniform mat4 projection;
-out vec3 viewNormal;
-out vec3 viewPosition;
-out vec3 baseColour;
-void main() {
-  vec4 p = modelView * vec4(position, 1.0);
-  viewPosition = p.xyz;
-  viewNormal = mat3(modelView) * normal;
-  baseColour = colour;
-  gl_Position = projection * p;
-}
-)";
-
-constexpr const char* kFragmentShader = R"(#version 330 core
-in vec3 viewNormal;
-in vec3 viewPosition;
-in vec3 baseColour;
-uniform float lineShade;
-out vec4 fragColour;
-void main() {
-  vec3 n = normalize(viewNormal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 toEye = normalize(-viewPosition);
-  vec3 key = normalize(vec3(0.35, 0.6, 1.0));
-  float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, toEye), 0.0);
-  vec3 c = baseColour * (0.22 + diffuse);
-  fragColour = vec4(lineShade > 0.0 ? baseColour * lineShade : c, 1.0);
-}
-)";
-
-constexpr int kFloatsPerVertex = 9;  // position, normal, colour
-const QVector3D kBodyColour(0.80f, 0.77f, 0.74f);
+constexpr float kFieldOfView = 35.0f;  // degrees, vertical
+const QColor kPathColour(0xe0, 0x7b, 0x00);
+const std::vector<Vec3> kNoPositions;
+const std::vector<Triangle> kNoTriangles;
 
 QVector3D toQt(const Vec3& v) { return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())}; }
-
-// Area-weighted vertex normals: the sum of the unnormalised face normals around each vertex.
-std::vector<Vec3> vertexNormals(const std::vector<Vec3>& p, const std::vector<Triangle>& triangles) {
-  std::vector<Vec3> n(p.size(), Vec3::Zero());
-  for (const Triangle& t : triangles) {
-    const Vec3 face = (p[static_cast<std::size_t>(t[1])] - p[static_cast<std::size_t>(t[0])])
-                          .cross(p[static_cast<std::size_t>(t[2])] - p[static_cast<std::size_t>(t[0])]);
-    for (int k = 0; k < 3; ++k) n[static_cast<std::size_t>(t[k])] += face;
-  }
-  for (Vec3& v : n) v = v.norm() > 0.0 ? Vec3(v.normalized()) : Vec3(0.0, 0.0, 1.0);
-  return n;
-}
-
-QSurfaceFormat coreFormat() {
-  QSurfaceFormat f;
-  f.setVersion(3, 3);
-  f.setProfile(QSurfaceFormat::CoreProfile);
-  f.setDepthBufferSize(24);
-  f.setSamples(4);
-  return f;
-}
+Vec3 fromQt(const QVector3D& v) { return {v.x(), v.y(), v.z()}; }
 
 }  // namespace
 
-GarmentView3D::GarmentView3D(QWidget* parent) : QOpenGLWidget(parent) {
-  setFormat(coreFormat());
+GarmentView3D::GarmentView3D(QWidget* parent)
+    : QWidget(parent),
+      renderer_(std::make_unique<SceneRenderer>([this] {
+        // On the render thread: have the GUI thread paint the new picture.
+        QMetaObject::invokeMethod(this, [this] { update(); }, Qt::QueuedConnection);
+      })) {
   setMinimumSize(200, 200);
   setFocusPolicy(Qt::ClickFocus);
+  // Every pixel comes from the rendered picture: nothing behind it needs painting first.
+  setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
-GarmentView3D::~GarmentView3D() { cleanup(); }
+GarmentView3D::~GarmentView3D() { renderer_.reset(); }
+
+void GarmentView3D::changed() {
+  // Many changes in one pass of the event loop (a new garment, then fit) make one request; none while
+  // hidden (showEvent asks then).
+  if (requestQueued_ || !isVisible()) return;
+  requestQueued_ = true;
+  QMetaObject::invokeMethod(
+      this,
+      [this] {
+        requestQueued_ = false;
+        renderer_->request(describe());
+      },
+      Qt::QueuedConnection);
+}
+
+void GarmentView3D::showEvent(QShowEvent*) { changed(); }
+void GarmentView3D::resizeEvent(QResizeEvent*) { changed(); }
+
+SceneRequest GarmentView3D::describe() {
+  SceneRequest r;
+  r.id = ++requested_;
+  r.devicePixelRatio = devicePixelRatioF();
+  r.pixels = (QSizeF(size()) * r.devicePixelRatio).toSize();
+  r.projection = projectionMatrix();
+  r.view = viewMatrix();
+  r.body = body_->triangles.empty() ? nullptr : body_;
+  r.garment = garment_;
+  r.frame = frame_;
+  r.wireframe = wireframe_;
+  r.strainMap = strainMap_;
+  r.ribbon = pathRibbon();
+  return r;
+}
 
 void GarmentView3D::setBody(const TriMesh& body) {
-  bodyMesh_ = body;
-  body_.dirty = true;
-  update();
+  body_ = std::make_shared<const TriMesh>(body);
+  changed();
 }
 
-void GarmentView3D::setGarment(std::vector<Triangle> triangles, std::vector<int> panelOf, std::vector<Vec3> positions) {
-  garmentTriangles_ = std::move(triangles);
-  garmentPositions_ = std::move(positions);
-  garmentColours_.clear();
+void GarmentView3D::setGarment(std::vector<Triangle> triangles, std::vector<int> panelOf, std::vector<Vec3> positions,
+                               const std::vector<Vec2>& flat) {
+  auto g = std::make_shared<GarmentGeometry>();
+  g->strain = StrainMap(triangles, flat);
+  g->triangles = std::move(triangles);
+  g->start = std::move(positions);
   for (int panel : panelOf) {
     const QColor c = style::panelFill(panel).darker(115);
-    garmentColours_.emplace_back(c.redF(), c.greenF(), c.blueF());
+    g->panelColours.emplace_back(c.redF(), c.greenF(), c.blueF());
   }
+  garment_ = std::move(g);
   frame_.reset();
-  uploadedFrame_.reset();
-  garment_.dirty = true;
-  update();
+  changed();
 }
 
 void GarmentView3D::setFrame(sim::FramePtr frame) {
-  if (!frame || frame->positions.size() != garmentColours_.size()) return;
+  if (!garment_ || !frame || frame->positions.size() != garment_->start.size() || frame == frame_) return;
   frame_ = std::move(frame);
-  update();
+  changed();
+}
+
+const std::vector<Vec3>& GarmentView3D::garmentPositions() const {
+  if (frame_) return frame_->positions;
+  return garment_ ? garment_->start : kNoPositions;
+}
+
+const std::vector<Triangle>& GarmentView3D::garmentTriangles() const {
+  return garment_ ? garment_->triangles : kNoTriangles;
 }
 
 void GarmentView3D::setWireframe(bool on) {
   wireframe_ = on;
+  changed();
+}
+
+void GarmentView3D::setStrainMap(bool on) {
+  strainMap_ = on;
+  changed();
+}
+
+double GarmentView3D::strainRange() const {
+  const std::optional<RenderedScene> shown = renderer_->latest();
+  return shown ? shown->strainRange : 0.0;
+}
+
+void GarmentView3D::setOverlayPath(std::vector<Vec3> path) {
+  path_ = std::move(path);
+  changed();
+}
+
+void GarmentView3D::setMarkers(std::vector<Vec3> points) {
+  markers_ = std::move(points);
   update();
 }
 
@@ -130,19 +145,19 @@ void GarmentView3D::fit() {
       hi = hi.cwiseMax(p);
     }
   };
-  grow(bodyMesh_.vertices);
-  grow(frame_ ? frame_->positions : garmentPositions_);
+  grow(body_->vertices);
+  grow(garmentPositions());
   if (lo.x() > hi.x()) return;
   target_ = toQt(0.5 * (lo + hi));
-  // Far enough that the box's height fits the 35° vertical field and its widest side the horizontal one,
+  // Far enough that the box's height fits the vertical field and its widest side the horizontal one,
   // measured from the box's near face, with a little margin.
   const Vec3 size = hi - lo;
-  const double tanHalf = std::tan(0.5 * 35.0 * M_PI / 180.0);
+  const double tanHalf = std::tan(0.5 * kFieldOfView * M_PI / 180.0);
   const double aspect = static_cast<double>(width()) / std::max(1, height());
   const double across = std::max(size.x(), size.z());
   distance_ = static_cast<float>(1.06 * std::max(0.5 * size.y() / tanHalf, 0.5 * across / (tanHalf * aspect)) +
                                  0.5 * across);
-  update();
+  changed();
 }
 
 QMatrix4x4 GarmentView3D::viewMatrix() const {
@@ -152,111 +167,94 @@ QMatrix4x4 GarmentView3D::viewMatrix() const {
   return m;
 }
 
-void GarmentView3D::initializeGL() {
-  // The context may be recreated (the widget moved to another window): free the old resources first.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &GarmentView3D::cleanup);
-  glReady_ = initializeOpenGLFunctions();
-  if (!glReady_) return;
-  program_ = std::make_unique<QOpenGLShaderProgram>();
-  glReady_ = program_->addShaderFromSourceCode(QOpenGLShader::Vertex, kVertexShader) &&
-             program_->addShaderFromSourceCode(QOpenGLShader::Fragment, kFragmentShader) && program_->link();
-  if (!glReady_) return;
-  for (GpuMesh* gpu : {&body_, &garment_}) {
-    gpu->vao.create();
-    gpu->vertices.create();
-    gpu->indices.create();
-    gpu->dirty = true;
-  }
-  uploadedFrame_.reset();
-  glEnable(GL_DEPTH_TEST);
-}
-
-void GarmentView3D::cleanup() {
-  if (!program_) return;
-  makeCurrent();
-  for (GpuMesh* gpu : {&body_, &garment_}) {
-    gpu->vao.destroy();
-    gpu->vertices.destroy();
-    gpu->indices.destroy();
-    gpu->indexCount = 0;
-  }
-  program_.reset();
-  glReady_ = false;
-  doneCurrent();
-}
-
-void GarmentView3D::upload(GpuMesh& gpu, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-                           const std::vector<QVector3D>& colours) {
-  const std::vector<Vec3> normals = vertexNormals(positions, triangles);
-  std::vector<float> interleaved;
-  interleaved.reserve(positions.size() * kFloatsPerVertex);
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const QVector3D c = colours.empty() ? kBodyColour : colours[i];
-    for (const Vec3& v : {positions[i], normals[i]})
-      for (int k = 0; k < 3; ++k) interleaved.push_back(static_cast<float>(v[k]));
-    interleaved.insert(interleaved.end(), {c.x(), c.y(), c.z()});
-  }
-  QOpenGLVertexArrayObject::Binder bind(&gpu.vao);
-  gpu.vertices.bind();
-  gpu.vertices.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
-  if (gpu.dirty) {
-    std::vector<unsigned> index;
-    index.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-      for (int k = 0; k < 3; ++k) index.push_back(static_cast<unsigned>(t[k]));
-    gpu.indices.bind();
-    gpu.indices.allocate(index.data(), static_cast<int>(index.size() * sizeof(unsigned)));
-    gpu.indexCount = static_cast<int>(index.size());
-    const int stride = kFloatsPerVertex * static_cast<int>(sizeof(float));
-    for (int attribute = 0; attribute < 3; ++attribute) {
-      program_->enableAttributeArray(attribute);
-      program_->setAttributeBuffer(attribute, GL_FLOAT, attribute * 3 * static_cast<int>(sizeof(float)), 3, stride);
-    }
-    gpu.dirty = false;
-  }
-}
-
-void GarmentView3D::draw(GpuMesh& gpu) {
-  if (gpu.indexCount == 0) return;
-  QOpenGLVertexArrayObject::Binder bind(&gpu.vao);
-  glDrawElements(GL_TRIANGLES, gpu.indexCount, GL_UNSIGNED_INT, nullptr);
-}
-
-void GarmentView3D::resizeGL(int, int) {}
-
-void GarmentView3D::paintGL() {
-  if (!glReady_) return;
-  const QColor bg = style::kBackground;
-  glClearColor(bg.redF(), bg.greenF(), bg.blueF(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  program_->bind();
-  if (body_.dirty) upload(body_, bodyMesh_.vertices, bodyMesh_.triangles, {});
-  if (garment_.dirty || frame_ != uploadedFrame_) {
-    upload(garment_, frame_ ? frame_->positions : garmentPositions_, garmentTriangles_, garmentColours_);
-    uploadedFrame_ = frame_;
-  }
+QMatrix4x4 GarmentView3D::projectionMatrix() const {
   QMatrix4x4 projection;
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(1, height()));
-  projection.perspective(35.0f, aspect, 0.02f * distance_, 20.0f * distance_);
-  program_->setUniformValue("projection", projection);
-  program_->setUniformValue("modelView", viewMatrix());
-  program_->setUniformValue("lineShade", 0.0f);
-  draw(body_);
-  draw(garment_);
-  if (wireframe_) {
-    // The edges drawn a hair in front of the shaded cloth they lie on.
-    glEnable(GL_POLYGON_OFFSET_LINE);
-    glPolygonOffset(-1.0f, -1.0f);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    program_->setUniformValue("lineShade", 0.45f);
-    draw(garment_);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    glDisable(GL_POLYGON_OFFSET_LINE);
-  }
-  program_->release();
+  projection.perspective(kFieldOfView, aspect, 0.02f * distance_, 20.0f * distance_);
+  return projection;
 }
 
-void GarmentView3D::mousePressEvent(QMouseEvent* e) { lastMouse_ = e->position().toPoint(); }
+std::optional<SurfacePick> GarmentView3D::pick(const QPointF& pixel) const {
+  // The ray from the eye through the pixel, unprojected at the near and far planes.
+  const QMatrix4x4 inverse = (projectionMatrix() * viewMatrix()).inverted();
+  const float x = static_cast<float>(2.0 * pixel.x() / std::max(1, width()) - 1.0);
+  const float y = static_cast<float>(1.0 - 2.0 * pixel.y() / std::max(1, height()));
+  const Vec3 nearPoint = fromQt(inverse.map(QVector3D(x, y, -1.0f)));
+  const Vec3 farPoint = fromQt(inverse.map(QVector3D(x, y, 1.0f)));
+  const Vec3 direction = (farPoint - nearPoint).normalized();
+  const std::optional<RayHit> onGarment = castRay(garmentPositions(), garmentTriangles(), nearPoint, direction);
+  const std::optional<RayHit> onBody = castRay(body_->vertices, body_->triangles, nearPoint, direction);
+  if (onGarment && (!onBody || onGarment->distance <= onBody->distance))
+    return SurfacePick{SurfacePick::Mesh::Garment, onGarment->vertex, onGarment->point};
+  if (onBody) return SurfacePick{SurfacePick::Mesh::Body, onBody->vertex, onBody->point};
+  return std::nullopt;
+}
+
+QPointF GarmentView3D::project(const Vec3& p) const {
+  const QVector3D ndc = (projectionMatrix() * viewMatrix()).map(toQt(p));
+  return {(ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height()};
+}
+
+std::vector<Vec3> GarmentView3D::pathRibbon() const {
+  // The path as a ribbon about 3 pixels wide facing the eye (core OpenGL has no wide lines), as
+  // triangle corner triples. It turns with the camera, so it is built for every picture.
+  const Vec3 eye = fromQt(viewMatrix().inverted().map(QVector3D(0, 0, 0)));
+  const double perPixel = 2.0 * std::tan(0.5 * kFieldOfView * M_PI / 180.0) / std::max(1, height());
+  std::vector<Vec3> corners;
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
+    const Vec3 side = (path_[i + 1] - path_[i]).cross(eye - path_[i]);
+    if (side.norm() == 0.0) continue;
+    Vec3 quad[4];
+    for (int k = 0; k < 2; ++k) {
+      const Vec3& p = path_[i + static_cast<std::size_t>(k)];
+      const Vec3 offset = side.normalized() * (1.5 * perPixel * (eye - p).norm());
+      quad[2 * k] = p - offset;
+      quad[2 * k + 1] = p + offset;
+    }
+    corners.insert(corners.end(), {quad[0], quad[1], quad[2], quad[1], quad[3], quad[2]});
+  }
+  return corners;
+}
+
+void GarmentView3D::paintOverlay(QPainter& p, double strainRange) {
+  p.setRenderHint(QPainter::Antialiasing);
+  if (!renderer_->glReady()) {
+    p.setPen(style::kText);
+    p.drawText(rect(), Qt::AlignCenter, tr("OpenGL 3.3 is not available: no 3D view"));
+    return;
+  }
+  // Picked points: a ring at each, in the path's colour.
+  p.setPen(QPen(kPathColour, 2.0));
+  p.setBrush(Qt::white);
+  for (const Vec3& m : markers_) p.drawEllipse(project(m), 4.5, 4.5);
+  if (strainMap_ && garment_ && strainRange > 0.0) paintStrainLegend(p, rect(), strainRange);
+}
+
+QImage GarmentView3D::grabFramebuffer() {
+  requestQueued_ = false;  // a queued request is superseded by this one
+  const long id = requested_ + 1;
+  renderer_->request(describe());
+  const std::optional<RenderedScene> scene = renderer_->waitFor(id);
+  if (!scene) return {};
+  QImage image = scene->image.copy();
+  QPainter p(&image);
+  paintOverlay(p, scene->strainRange);
+  return image;
+}
+
+void GarmentView3D::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  const std::optional<RenderedScene> scene = renderer_->latest();
+  if (!scene) {
+    p.fillRect(rect(), style::kBackground);
+    return;
+  }
+  // While a resize is being drawn the last picture is stretched over the new size.
+  p.drawImage(QRectF(rect()), scene->image);
+  paintOverlay(p, scene->strainRange);
+}
+
+void GarmentView3D::mousePressEvent(QMouseEvent* e) { lastMouse_ = pressMouse_ = e->position().toPoint(); }
 
 void GarmentView3D::mouseMoveEvent(QMouseEvent* e) {
   const QPoint d = e->position().toPoint() - lastMouse_;
@@ -268,17 +266,26 @@ void GarmentView3D::mouseMoveEvent(QMouseEvent* e) {
   } else if (e->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
     // Pan in the view plane, scaled so the point under the pointer follows it.
     const QMatrix4x4 inv = viewMatrix().inverted();
-    const float perPixel = 2.0f * distance_ * std::tan(0.5f * 35.0f * 3.1415927f / 180.0f) /
+    const float perPixel = 2.0f * distance_ * std::tan(0.5f * kFieldOfView * 3.1415927f / 180.0f) /
                            static_cast<float>(std::max(1, height()));
     const QVector3D right = inv.mapVector(QVector3D(1, 0, 0)), up = inv.mapVector(QVector3D(0, 1, 0));
     target_ += perPixel * (-static_cast<float>(d.x()) * right + static_cast<float>(d.y()) * up);
+  } else {
+    return;
   }
-  update();
+  changed();
+}
+
+void GarmentView3D::mouseReleaseEvent(QMouseEvent* e) {
+  // Ctrl+click (without dragging) picks the surface point under the pointer.
+  const QPoint moved = e->position().toPoint() - pressMouse_;
+  if (e->button() != Qt::LeftButton || !(e->modifiers() & Qt::ControlModifier) || moved.manhattanLength() > 3) return;
+  if (const std::optional<SurfacePick> hit = pick(e->position())) emit picked(*hit);
 }
 
 void GarmentView3D::wheelEvent(QWheelEvent* e) {
   distance_ *= std::pow(0.9f, static_cast<float>(e->angleDelta().y()) / 120.0f);
-  update();
+  changed();
 }
 
 }  // namespace seamster::app

@@ -1,19 +1,24 @@
-// The 3D view: the body and the garment shaded with OpenGL 3.3 core shaders, each panel in its 2D
-// editor colour, orbited, panned and zoomed with the mouse. The garment's triangles are set once per
-// sewing setup; its positions follow the sewing frames, uploaded when the view paints (the latest frame
-// only, so a slow display never holds the solver back). GL resources are freed when the context goes.
+// The 3D view: the body and the garment, each panel in its 2D editor colour or in the strain colour
+// map, orbited, panned and zoomed with the mouse; Ctrl+click picks surface points.
+//
+// It is a plain raster widget showing pictures drawn by a SceneRenderer on its own thread (OpenGL 3.3
+// core into an offscreen framebuffer, read back). A QOpenGLWidget would be simpler, but putting one
+// into a window makes Qt composite the whole window through OpenGL on every update of any widget in it
+// (the progress bar, a label), and draws the scene on the GUI thread; with software OpenGL those cost
+// 60–140 ms and 15–70 ms per update on the test machine and were what held up the GUI during a Sew run
+// (docs/app.md). Here the GUI thread only describes the picture and paints the finished image. The
+// garment follows the sewing frames, the newest frame only, so a slow display never holds the solver.
 #pragma once
 
+#include <QImage>
 #include <QMatrix4x4>
-#include <QOpenGLBuffer>
-#include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLShaderProgram>
-#include <QOpenGLVertexArrayObject>
-#include <QOpenGLWidget>
 #include <QVector3D>
+#include <QWidget>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "scene_renderer.h"
 #include "seamster/mesh/tri_mesh.h"
 #include "seamster/sim/sim_frame.h"
 
@@ -21,7 +26,15 @@ namespace seamster::app {
 
 enum class ViewDirection { Front, Side, Back };
 
-class GarmentView3D : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+/// A point on a surface under the pointer: which mesh, the nearest vertex of the hit triangle and where
+/// the ray met the triangle (m).
+struct SurfacePick {
+  enum class Mesh { Body, Garment } mesh = Mesh::Body;
+  int vertex = -1;
+  Vec3 point = Vec3::Zero();
+};
+
+class GarmentView3D : public QWidget {
   Q_OBJECT
 
  public:
@@ -30,58 +43,77 @@ class GarmentView3D : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core 
 
   /// The body in metres (Y up, facing +Z); an empty mesh shows none.
   void setBody(const TriMesh& body);
-  /// The garment's triangles, the panel of each vertex and its start positions (m).
-  void setGarment(std::vector<Triangle> triangles, std::vector<int> panelOf, std::vector<Vec3> positions);
+  const TriMesh& body() const { return *body_; }
+  /// The garment's triangles, the panel of each vertex, its start positions (m) and its flat rest shape
+  /// (m, for the strain map).
+  void setGarment(std::vector<Triangle> triangles, std::vector<int> panelOf, std::vector<Vec3> positions,
+                  const std::vector<Vec2>& flat);
   /// New positions for the garment's vertices; drawn at the next paint.
   void setFrame(sim::FramePtr frame);
   sim::FramePtr frame() const { return frame_; }
+  /// The garment's positions as drawn: the latest frame's, else the start positions.
+  const std::vector<Vec3>& garmentPositions() const;
+  const std::vector<Triangle>& garmentTriangles() const;
 
   void setView(ViewDirection direction);
   /// Frames the body and garment so both fill the view.
   void fit();
   void setWireframe(bool on);
+  /// Colours the garment by edge strain against its flat pattern, with a legend (strain_map.h).
+  void setStrainMap(bool on);
+  bool strainMap() const { return strainMap_; }
+  /// The legend's half range (strain, not %) of the picture shown last.
+  double strainRange() const;
 
-  /// Whether OpenGL 3.3 core came up; false means the view draws nothing.
-  bool glReady() const { return glReady_; }
+  /// A polyline drawn on top of the surfaces (a path between picked points), m; empty removes it.
+  void setOverlayPath(std::vector<Vec3> path);
+  /// Marked points (picked vertices), m.
+  void setMarkers(std::vector<Vec3> points);
+  /// The surface under a widget pixel: the nearest hit of the ray through it, garment or body.
+  std::optional<SurfacePick> pick(const QPointF& pixel) const;
+  /// The widget pixel a point projects to.
+  QPointF project(const Vec3& p) const;
+
+  /// The picture as shown: the rendered scene and the overlays (legend). Renders first if needed.
+  QImage grabFramebuffer();
+  /// Whether OpenGL 3.3 core came up; false means the view draws only a notice.
+  bool glReady() const { return renderer_->glReady(); }
   QSize sizeHint() const override { return {520, 640}; }
 
+ signals:
+  /// A click (no drag) on a surface with Ctrl held: used to pick points for measuring.
+  void picked(const SurfacePick& pick);
+
  protected:
-  void initializeGL() override;
-  void resizeGL(int w, int h) override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
 
  private:
-  struct GpuMesh {
-    QOpenGLVertexArrayObject vao;
-    QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
-    QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
-    int indexCount = 0;
-    bool dirty = true;
-  };
-  void cleanup();
-  void upload(GpuMesh& gpu, const std::vector<Vec3>& positions, const std::vector<Triangle>& triangles,
-              const std::vector<QVector3D>& colours);
-  void draw(GpuMesh& gpu);
+  void changed();  // the picture is out of date: ask for a new one (once per event-loop pass)
+  SceneRequest describe();
+  std::vector<Vec3> pathRibbon() const;
+  void paintOverlay(QPainter& p, double strainRange);
   QMatrix4x4 viewMatrix() const;
+  QMatrix4x4 projectionMatrix() const;
 
-  std::unique_ptr<QOpenGLShaderProgram> program_;
-  GpuMesh body_, garment_;
-  bool glReady_ = false;
-  bool wireframe_ = false;
-
-  TriMesh bodyMesh_;
-  std::vector<Triangle> garmentTriangles_;
-  std::vector<QVector3D> garmentColours_;
-  std::vector<Vec3> garmentPositions_;
-  sim::FramePtr frame_, uploadedFrame_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  long requested_ = 0;
+  bool requestQueued_ = false;
+  bool wireframe_ = false, strainMap_ = false;
+  std::shared_ptr<const TriMesh> body_ = std::make_shared<const TriMesh>();
+  std::shared_ptr<const GarmentGeometry> garment_;
+  sim::FramePtr frame_;
+  std::vector<Vec3> path_, markers_;
 
   // Orbit camera: looks at target_ from `distance_` along the direction given by yaw and pitch (radians).
   QVector3D target_{0.0f, 1.0f, 0.0f};
   float distance_ = 3.0f, yaw_ = 0.0f, pitch_ = 0.1f;
-  QPoint lastMouse_;
+  QPoint lastMouse_, pressMouse_;
 };
 
 }  // namespace seamster::app

@@ -243,6 +243,11 @@ void MainWindow::buildSewing() {
   add3d(tr("3D &Side"), tr("Ctrl+2"), [this] { view3d_->setView(ViewDirection::Side); });
   add3d(tr("3D &Back"), tr("Ctrl+3"), [this] { view3d_->setView(ViewDirection::Back); });
   add3d(tr("3D F&it"), tr("Ctrl+4"), [this] { view3d_->fit(); });
+  strainMap_ = viewMenu_->addAction(tr("3D S&train Map"));
+  strainMap_->setCheckable(true);
+  strainMap_->setShortcut(QKeySequence(tr("Ctrl+5")));
+  strainMap_->setToolTip(tr("Colour the garment by how far the cloth is stretched against its pattern"));
+  connect(strainMap_, &QAction::toggled, view3d_, &GarmentView3D::setStrainMap);
   viewMenu_->addAction(sewing_->toggleViewAction());
   viewMenu_->addAction(plots_->toggleViewAction());
 }

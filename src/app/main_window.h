@@ -38,6 +38,8 @@ class MainWindow : public QMainWindow {
   GarmentView3D& view3d() { return *view3d_; }
   SewingDock& sewingDock() { return *sewing_; }
   PlotsDock& plotsDock() { return *plots_; }
+  /// View → 3D Strain Map (checkable).
+  QAction* strainMapAction() { return strainMap_; }
   /// Shows the 2D pattern (0) or the 3D garment (1).
   void showTab(int index) { tabs_->setCurrentIndex(index); }
 
@@ -74,6 +76,7 @@ class MainWindow : public QMainWindow {
   GarmentView3D* view3d_;
   SewingDock* sewing_ = nullptr;
   PlotsDock* plots_ = nullptr;
+  QAction* strainMap_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QActionGroup* tools_ = nullptr;

@@ -6,8 +6,10 @@
 #include <QVBoxLayout>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
+#include <cmath>
 
 #include "pattern_style.h"
+#include "throttle.h"
 
 namespace seamster::app {
 
@@ -33,7 +35,10 @@ PlotsDock::PlotsDock(SewingController& controller, QWidget* parent)
     const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"), QString(), tr("PNG (*.png)"));
     if (!path.isEmpty()) exportImage(path);
   });
-  connect(&controller_, &SewingController::updated, this, &PlotsDock::refresh);
+  // Four redraws a second are plenty for curves that grow a point per frame; each redraw lays out the
+  // four charts again, which would otherwise keep the GUI thread busy for every frame published.
+  auto* throttle = new Throttle(250, [this] { refresh(); }, this);
+  connect(&controller_, &SewingController::updated, throttle, &Throttle::request);
 }
 
 PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit, const QStringList& names) {
@@ -50,7 +55,7 @@ PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit,
   y->setLabelFormat("%.3g");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
-  Chart c{new QChartView(chart), {}, 0.0};
+  Chart c{new QChartView(chart), {}, 0.0, 0.0};
   c.view->setRenderHint(QPainter::Antialiasing);
   c.view->setMinimumSize(220, 170);
   for (int i = 0; i < names.size(); ++i) {
@@ -65,6 +70,19 @@ PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit,
   return c;
 }
 
+namespace {
+
+// The smallest 1, 2 or 5 × 10ᵏ at least `v`: axis ends that change only when a curve outgrows them.
+double roundUp(double v) {
+  if (v <= 0.0) return 1.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  for (double step : {1.0, 2.0, 5.0})
+    if (step * decade >= v) return step * decade;
+  return 10.0 * decade;
+}
+
+}  // namespace
+
 void PlotsDock::refresh() {
   std::size_t total = 0;
   std::vector<SewingController::MeasurePoint> points = controller_.historySince(shown_, &total);
@@ -73,31 +91,43 @@ void PlotsDock::refresh() {
     for (Chart& c : charts_) {
       for (QLineSeries* s : c.series) s->clear();
       c.yMax = 0.0;
+      c.yEnd = 0.0;
     }
     shown_ = 0;
     xMax_ = 1;
+    xEnd_ = 0.0;
     points = controller_.historySince(0, &total);
   }
   if (points.empty()) return;
-  for (const SewingController::MeasurePoint& p : points) {
-    const sim::FrameMeasures& m = p.measures;
-    const double values[4][2] = {{m.structuralEnergy, m.bendingEnergy},
-                                 {m.sewingForceMean, 0.0},
-                                 {m.seamGapMean * 1e3, m.seamGapMax * 1e3},
-                                 {m.movingFraction * 100.0, 0.0}};
-    for (std::size_t c = 0; c < charts_.size(); ++c)
-      for (std::size_t s = 0; s < charts_[c].series.size(); ++s) {
-        charts_[c].series[s]->append(p.frame, values[c][s]);
+  // Each series gets all new points in one call: appending them one by one updates the chart for
+  // every point.
+  for (std::size_t c = 0; c < charts_.size(); ++c)
+    for (std::size_t s = 0; s < charts_[c].series.size(); ++s) {
+      QList<QPointF> curve = charts_[c].series[s]->points();
+      for (const SewingController::MeasurePoint& p : points) {
+        const sim::FrameMeasures& m = p.measures;
+        const double values[4][2] = {{m.structuralEnergy, m.bendingEnergy},
+                                     {m.sewingForceMean, 0.0},
+                                     {m.seamGapMean * 1e3, m.seamGapMax * 1e3},
+                                     {m.movingFraction * 100.0, 0.0}};
+        curve.append(QPointF(p.frame, values[c][s]));
         charts_[c].yMax = std::max(charts_[c].yMax, values[c][s]);
       }
-    xMax_ = std::max(xMax_, p.frame);
-  }
+      charts_[c].series[s]->replace(curve);
+    }
+  xMax_ = std::max(xMax_, points.back().frame);
   shown_ = total;
+  // The axes only change when a curve outgrows them, to the next round number: re-laying out the
+  // labels is what a chart redraw spends most on.
+  const double xEnd = roundUp(xMax_);
   for (Chart& c : charts_) {
     QChart* chart = c.view->chart();
-    chart->axes(Qt::Horizontal).front()->setRange(0, xMax_);
-    chart->axes(Qt::Vertical).front()->setRange(0, c.yMax > 0.0 ? 1.05 * c.yMax : 1.0);
+    if (xEnd != xEnd_) chart->axes(Qt::Horizontal).front()->setRange(0, xEnd);
+    const double yEnd = roundUp(1.05 * c.yMax);
+    if (yEnd != c.yEnd) chart->axes(Qt::Vertical).front()->setRange(0, yEnd);
+    c.yEnd = yEnd;
   }
+  xEnd_ = xEnd;
 }
 
 bool PlotsDock::exportImage(const QString& path) { return grid_->grab().save(path); }

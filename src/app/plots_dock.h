@@ -28,6 +28,7 @@ class PlotsDock : public QDockWidget {
     QChartView* view;
     std::vector<QLineSeries*> series;
     double yMax = 0.0;
+    double yEnd = 0.0;  // the vertical axis's end as shown
   };
   Chart makeChart(const QString& title, const QString& unit, const QStringList& names);
   void refresh();
@@ -37,6 +38,7 @@ class PlotsDock : public QDockWidget {
   std::vector<Chart> charts_;
   std::size_t shown_ = 0;
   int xMax_ = 1;
+  double xEnd_ = 0.0;
 };
 
 }  // namespace seamster::app

@@ -2,6 +2,11 @@
 
 #include <chrono>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include "seamster/body/distance_field.h"
 #include "seamster/sim/body_collider.h"
 #include "seamster/sim/solver.h"
@@ -97,6 +102,12 @@ void SewingController::publish(sim::FramePtr frame, State state) {
 }
 
 void SewingController::workerLoop() {
+#ifdef __linux__
+  // The solver is background work: on a machine with few cores it must yield to the GUI and render
+  // threads whenever they have something to do (nice 5 gets a third of the share of nice 0), else a
+  // busy core delays the GUI's timers and repaints. Linux applies nice per thread.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5);
+#endif
   // Worker-only state: the setup runs start from, the body its field was built for, the live solver.
   sim::SimSetup base;
   bool loaded = false;

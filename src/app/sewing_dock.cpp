@@ -3,6 +3,8 @@
 #include <QFormLayout>
 #include <QVBoxLayout>
 
+#include "throttle.h"
+
 namespace seamster::app {
 
 namespace {
@@ -68,7 +70,9 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
   connect(reset_, &QAction::triggered, controller_, &SewingController::reset);
   connect(stop_, &QAction::triggered, controller_, &SewingController::stop);
   connect(wireframe_, &QCheckBox::toggled, &view_, &GarmentView3D::setWireframe);
-  connect(controller_, &SewingController::updated, this, &SewingDock::onUpdated);
+  // Frames are shown at display rate (about 30 per second) however fast the solver publishes them.
+  auto* show = new Throttle(33, [this] { onUpdated(); }, this);
+  connect(controller_, &SewingController::updated, show, &Throttle::request);
 
   // Edits and a new particle distance re-place the garment, unless a run is under way (Reset then does).
   debounce_.setSingleShot(true);
@@ -107,7 +111,7 @@ bool SewingDock::prepare() {
     return false;
   }
   view_.setBody(body ? *body : TriMesh{});
-  view_.setGarment(scene_.mesh.triangles, scene_.mesh.panelOf, scene_.setup.positions);
+  view_.setGarment(scene_.mesh.triangles, scene_.mesh.panelOf, scene_.setup.positions, scene_.setup.flat);
   controller_->load(scene_.setup, body);
   loaded_ = true;
   emit message(tr("Placed %1 vertices, %2 triangles around %3")

@@ -1,44 +1,21 @@
 // Live sewing from the window: Sew on the two-panel skirt (30 mm particle distance) runs on the worker
-// thread to `settled` while a 10 ms GUI timer keeps ticking (never a 1 s wait; 50 ms is not met here); Pause, Step, Reset and
-// Sew again end bit for bit where one uninterrupted run ends; closing the window mid-run ends cleanly.
-#include <QElapsedTimer>
-#include <QStandardPaths>
-#include <QTemporaryDir>
-#include <QtTest>
+// thread to `settled` with the 3D view and the Plots dock following it, while a 10 ms GUI timer never
+// waits 50 ms more than it should; Pause, Step, Reset and Sew again end bit for bit where one
+// uninterrupted run ends; closing the window mid-run ends cleanly. Screenshots: the skirt before and
+// after sewing, its strain map, the plots and the whole window.
 
+#include "app_harness.h"
 #include "garment_view_3d.h"
-#include "main_window.h"
 #include "plots_dock.h"
 #include "sewing_dock.h"
 
 using namespace seamster;
 using namespace seamster::app;
+using namespace seamster::app::testing;
 
 namespace {
 
 constexpr int kRunTimeoutMs = 240000;
-
-// Longest extra wait of a 10 ms timer on the GUI thread: how long the event loop was blocked.
-class LatencyProbe : public QObject {
- public:
-  LatencyProbe() {
-    timer_.setInterval(10);
-    connect(&timer_, &QTimer::timeout, this, [this] {
-      worst_ = std::max(worst_, clock_.restart() - 10);
-      ++ticks_;
-    });
-    clock_.start();
-    timer_.start();
-  }
-  qint64 worstMs() const { return worst_; }
-  int ticks() const { return ticks_; }
-
- private:
-  QTimer timer_;
-  QElapsedTimer clock_;
-  qint64 worst_ = 0;
-  int ticks_ = 0;
-};
 
 }  // namespace
 
@@ -47,20 +24,14 @@ class SewingTest : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("Seamster");
-    QCoreApplication::setApplicationName("seamster-test");
+    useTestSettings();
     if (!QFileInfo::exists(defaultBodyPath())) QSKIP("default mannequin absent");
   }
 
   void init() {
-    dir_ = std::make_unique<QTemporaryDir>();
-    recovery_ = std::make_unique<RecoveryStore>(dir_->filePath("recovery"));
-    session_ = std::make_unique<DocumentSession>(*recovery_);
-    window_ = std::make_unique<MainWindow>(*session_);
-    window_->resize(1200, 800);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    app_ = std::make_unique<AppWindow>(QSize(1280, 860));
+    window_ = &app_->window();
+    QVERIFY(app_->exposed());
     QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/scenes/skirt_two_panel_on_body.json"));
     window_->sewingDock().edgeLength().setValue(30.0);
     window_->showTab(1);
@@ -68,42 +39,53 @@ class SewingTest : public QObject {
     window_->view3d().setView(ViewDirection::Front);
   }
 
-  void cleanup() {
-    window_.reset();
-    session_.reset();
-    recovery_.reset();
-    dir_.reset();
-  }
+  void cleanup() { app_.reset(); }
 
   void sewsToSettledWhileTheGuiStaysResponsive() {
     SewingDock& dock = window_->sewingDock();
     SewingController& c = dock.controller();
+    GarmentView3D& view = window_->view3d();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Ready, kRunTimeoutMs);
-    QVERIFY(window_->view3d().grabFramebuffer().save(SEAMSTER_SCREENSHOTS "/sewing_skirt_before.png"));
-    // The solver must never hold up the GUI thread: the run takes seconds, so a solver on the GUI thread
-    // would stall the timer for all of them. The 50 ms bound is NOT met on the shared, loaded test
-    // machine with software GL (worst waits of 240-370 ms measured, see docs/app.md); 1 s is asserted.
-    window_->showTab(0);
+    QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_before.png")));
+    // Watched as a user watches it: the 3D view and the plots in front while the garment forms.
+    window_->plotsDock().show();
+    window_->plotsDock().raise();
     LatencyProbe probe;
+    SchedulerProbe machine;
     int framesShown = 0;
     connect(&dock, &SewingDock::frameShown, this, [&] { ++framesShown; });
     dock.sewAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Finished, kRunTimeoutMs);
+    const qint64 worst = probe.worstMs(), machineWorst = machine.stopNow();
     const sim::FramePtr last = c.latestFrame();
-    const qint64 worst = probe.worstMs();
     QCOMPARE(QString(sim::toString(last->status)), QString("settled"));
     QVERIFY(last->measures.seamGapMax <= 1e-3);
-    qInfo("settled after %d frames; %d shown live; %d timer ticks, worst extra wait %lld ms", last->frame, framesShown,
-          probe.ticks(), worst);
+    qInfo("settled after %d frames; %d shown live; %d timer ticks, worst extra wait %lld ms (a bare sleeping "
+          "thread: %lld ms)", last->frame, framesShown, probe.ticks(), worst, machineWorst);
     QVERIFY(framesShown >= 10);
-    QVERIFY(probe.ticks() >= 20);
-    QVERIFY2(worst < 1000, qPrintable(QString("GUI blocked for %1 ms").arg(worst)));
-    window_->showTab(1);
-    QTRY_COMPARE(window_->view3d().frame(), last);  // the last notification reached the GUI
+    QVERIFY(probe.ticks() >= 100);
+    // The GUI must never be held up: no solver, OpenGL or chart work on the GUI thread may stall its
+    // timer by 50 ms. When the machine itself woke a sleeping thread 50 ms late in the same span (other
+    // processes on a shared, loaded machine), the bound cannot be checked; the GUI may then add no
+    // more than 50 ms to what the machine imposed.
+    if (machineWorst < 50)
+      QVERIFY2(worst < 50, qPrintable(QString("GUI timer late by %1 ms").arg(worst)));
+    else
+      QVERIFY2(worst < machineWorst + 50,
+               qPrintable(QString("GUI timer late by %1 ms, the machine by %2 ms").arg(worst).arg(machineWorst)));
+    QTRY_COMPARE(view.frame(), last);  // the last notification reached the GUI
     QCOMPARE(dock.progress().value(), last->frame);
     QVERIFY(dock.statusLabel().text().contains("settled"));
-    QVERIFY(window_->view3d().grabFramebuffer().save(SEAMSTER_SCREENSHOTS "/sewing_skirt_after.png"));
-    QVERIFY(window_->grab().save(SEAMSTER_SCREENSHOTS "/sewing_window.png"));
+    QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_after.png")));
+    window_->strainMapAction()->trigger();
+    QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_strain.png")));
+    view.setView(ViewDirection::Back);
+    QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_strain_back.png")));
+    view.setView(ViewDirection::Front);
+    view.grabFramebuffer();
+    QCoreApplication::processEvents();
+    QVERIFY(window_->grab().save(screenshotPath("sewing_window.png")));
+    window_->strainMapAction()->trigger();
     // The plots hold every frame from the start, and the seam gap they show closed.
     QTRY_COMPARE(window_->plotsDock().pointCount(), last->frame + 1);
     std::size_t total = 0;
@@ -112,10 +94,8 @@ class SewingTest : public QObject {
     for (const auto& p : history) widest = std::max(widest, p.measures.seamGapMean);
     QVERIFY(widest > 0.01);  // the panels start centimetres apart
     QVERIFY(history.back().measures.seamGapMean < 0.04 * widest);
-    window_->plotsDock().show();
-    window_->plotsDock().raise();
     window_->plotsDock().resize(900, 520);
-    QVERIFY(window_->plotsDock().exportImage(SEAMSTER_SCREENSHOTS "/sewing_plots.png"));
+    QVERIFY(window_->plotsDock().exportImage(screenshotPath("sewing_plots.png")));
     uninterrupted_ = last->positions;
   }
 
@@ -156,15 +136,13 @@ class SewingTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame() && c.latestFrame()->frame >= 3, kRunTimeoutMs);
     QCOMPARE(c.state(), SewingController::State::Running);
     QVERIFY(window_->close());
-    window_.reset();  // joins the worker after at most one more frame
+    app_->closeWindow();  // joins the worker after at most one more frame
     QCoreApplication::processEvents();  // the queued notifications of the gone controller are dropped
   }
 
  private:
-  std::unique_ptr<QTemporaryDir> dir_;
-  std::unique_ptr<RecoveryStore> recovery_;
-  std::unique_ptr<DocumentSession> session_;
-  std::unique_ptr<MainWindow> window_;
+  std::unique_ptr<AppWindow> app_;
+  MainWindow* window_ = nullptr;
   std::vector<Vec3> uninterrupted_;
 };
 

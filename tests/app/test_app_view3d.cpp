@@ -1,28 +1,39 @@
-// The 3D view under a real OpenGL 3.3 core context (Mesa llvmpipe under xvfb): the mannequin and the
-// skirt placed around it are drawn where the camera puts them, the mouse orbits and zooms, and the
-// front, side and back views frame the body.
-#include <QStandardPaths>
-#include <QTemporaryDir>
-#include <QtTest>
-
+// The 3D view (OpenGL 3.3 core on its render thread; Mesa llvmpipe under xvfb): the mannequin and
+// the skirt placed around it are drawn where the camera puts them, the mouse orbits and zooms, the
+// front, side and back views frame the body, the strain map recolours the garment and draws its legend,
+// and Ctrl+click picks points whose shortest path is drawn on the surface.
+#include "app_harness.h"
 #include "garment_view_3d.h"
-#include "main_window.h"
+#include "ray_pick.h"
 #include "sewing_dock.h"
-#include "pattern_style.h"
+#include "strain_map.h"
 
 using namespace seamster;
 using namespace seamster::app;
 
+using namespace seamster::app::testing;
+
 namespace {
 
-// Fraction of pixels in `r` that are not the background colour.
-double coverage(const QImage& image, const QRect& r) {
-  const QRgb bg = style::kBackground.rgb();
-  int covered = 0;
+// Pixels whose colour differs between two pictures of the same size.
+int changedPixels(const QImage& a, const QImage& b) {
+  int changed = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      if ((a.pixel(x, y) & 0xffffff) != (b.pixel(x, y) & 0xffffff)) ++changed;
+  return changed;
+}
+
+// Whether some pixel of `r` is within `tolerance` per channel of `c`.
+bool hasColour(const QImage& image, const QRect& r, const QColor& c, int tolerance = 6) {
   for (int y = r.top(); y <= r.bottom(); ++y)
-    for (int x = r.left(); x <= r.right(); ++x)
-      if ((image.pixel(x, y) & 0xffffff) != (bg & 0xffffff)) ++covered;
-  return static_cast<double>(covered) / (r.width() * r.height());
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor p = image.pixelColor(x, y);
+      if (std::abs(p.red() - c.red()) <= tolerance && std::abs(p.green() - c.green()) <= tolerance &&
+          std::abs(p.blue() - c.blue()) <= tolerance)
+        return true;
+    }
+  return false;
 }
 
 }  // namespace
@@ -32,17 +43,11 @@ class View3DTest : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("Seamster");
-    QCoreApplication::setApplicationName("seamster-test");
+    useTestSettings();
     if (!QFileInfo::exists(defaultBodyPath())) QSKIP("default mannequin absent");
-    dir_ = std::make_unique<QTemporaryDir>();
-    recovery_ = std::make_unique<RecoveryStore>(dir_->filePath("recovery"));
-    session_ = std::make_unique<DocumentSession>(*recovery_);
-    window_ = std::make_unique<MainWindow>(*session_);
-    window_->resize(1200, 860);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    app_ = std::make_unique<AppWindow>(QSize(1200, 860));
+    window_ = &app_->window();
+    QVERIFY(app_->exposed());
     QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/scenes/skirt_two_panel_on_body.json"));
     window_->sewingDock().edgeLength().setValue(25.0);
     window_->showTab(1);
@@ -51,19 +56,14 @@ class View3DTest : public QObject {
     QVERIFY2(window_->view3d().glReady(), "no OpenGL 3.3 core context");
   }
 
-  void cleanupTestCase() {
-    window_.reset();
-    session_.reset();
-    recovery_.reset();
-    dir_.reset();
-  }
+  void cleanupTestCase() { app_.reset(); }
 
   void frontViewShowsTheBodyInTheMiddle() {
     GarmentView3D& v = window_->view3d();
     v.setView(ViewDirection::Front);
     const QImage image = v.grabFramebuffer();
     QVERIFY(v.glReady());
-    QVERIFY(image.save(SEAMSTER_SCREENSHOTS "/view3d_skirt_placed_front.png"));
+    QVERIFY(image.save(screenshotPath("view3d_skirt_placed_front.png")));
     const int w = image.width(), h = image.height();
     // Fitted on body and garment: the middle column (chest to skirt) is covered, the corners are empty.
     QVERIFY2(coverage(image, QRect(w / 2 - w / 40, h / 4, w / 20, h / 3)) > 0.9, "body not drawn in the middle");
@@ -84,7 +84,7 @@ class View3DTest : public QObject {
     GarmentView3D& v = window_->view3d();
     v.setView(ViewDirection::Side);
     const QImage side = v.grabFramebuffer();
-    QVERIFY(side.save(SEAMSTER_SCREENSHOTS "/view3d_skirt_placed_side.png"));
+    QVERIFY(side.save(screenshotPath("view3d_skirt_placed_side.png")));
     v.setView(ViewDirection::Back);
     const QImage back = v.grabFramebuffer();
     const int w = back.width(), h = back.height();
@@ -109,11 +109,59 @@ class View3DTest : public QObject {
     QVERIFY(coverage(v.grabFramebuffer(), band) < coverage(back, band));
   }
 
+  void strainOfAStretchedSquare() {
+    // A 1 m square of two triangles stretched 10 % along x: the x edges strain by 0.1, the y edges not,
+    // the diagonal by √(1.1² + 1) / √2 − 1; each vertex carries the mean of its edges.
+    const std::vector<Vec2> flat{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const std::vector<Triangle> triangles{{0, 1, 2}, {0, 2, 3}};
+    const StrainMap map(triangles, flat);
+    QCOMPARE(map.edgeCount(), 5);
+    const std::vector<Vec3> stretched{{0, 0, 0}, {1.1, 0, 0}, {1.1, 1, 0}, {0, 1, 0}};
+    const std::vector<double> strain = map.vertexStrain(stretched);
+    const double diagonal = std::sqrt(1.1 * 1.1 + 1.0) / std::sqrt(2.0) - 1.0;
+    QVERIFY(std::abs(strain[0] - (0.1 + diagonal) / 3.0) < 1e-12);
+    QVERIFY(std::abs(strain[1] - 0.05) < 1e-12);
+    QVERIFY(std::abs(strain[2] - (0.1 + diagonal) / 3.0) < 1e-12);
+    QVERIFY(std::abs(strain[3] - 0.05) < 1e-12);
+    // The legend's range: a round number just above the largest strains, never under 0.5 %.
+    QCOMPARE(strainRange({0.003, -0.001}), 0.005);
+    QVERIFY(std::abs(strainRange({0.013, 0.0}) - 0.02) < 1e-15);
+    QVERIFY(std::abs(strainRange({-0.03}) - 0.05) < 1e-15);
+    QVERIFY(std::abs(strainRange({0.05}) - 0.05) < 1e-15);
+    QVERIFY(std::abs(strainRange({0.07}) - 0.1) < 1e-15);
+    // The ramp: grey at rest, red stretched, blue compressed, clamped beyond the range.
+    QCOMPARE(strainColour(0.0, 0.05), QColor(221, 221, 221));
+    QCOMPARE(strainColour(0.05, 0.05), QColor(180, 4, 38));
+    QCOMPARE(strainColour(-0.2, 0.05), QColor(59, 76, 192));
+  }
+
+  void strainMapFromTheViewMenuRecoloursAndDrawsTheLegend() {
+    GarmentView3D& v = window_->view3d();
+    v.setView(ViewDirection::Front);
+    const QImage plain = v.grabFramebuffer();
+    window_->strainMapAction()->trigger();
+    QVERIFY(v.strainMap());
+    const QImage strain = v.grabFramebuffer();
+    QVERIFY(strain.save(screenshotPath("view3d_skirt_placed_strain.png")));
+    const int w = strain.width(), h = strain.height();
+    // The garment covers a good part of the picture; its colours changed there.
+    QVERIFY2(changedPixels(plain, strain) > w * h / 50, "the strain map changed no colours");
+    // The legend at the right edge: the ramp's two ends (stretched red on top, compressed blue below)
+    // and the grey of zero strain, with a range in percent.
+    const QRect legend(w - 140, 0, 140, std::min(h, 340));
+    QVERIFY(v.strainRange() >= 0.005);
+    QVERIFY2(hasColour(strain, legend, QColor(180, 4, 38)), "no legend top colour");
+    QVERIFY2(hasColour(strain, legend, QColor(59, 76, 192)), "no legend bottom colour");
+    QVERIFY(hasColour(strain, legend, QColor(221, 221, 221)));
+    QVERIFY(!hasColour(plain, legend, QColor(180, 4, 38)));
+    window_->strainMapAction()->trigger();
+    QVERIFY(!v.strainMap());
+    QCOMPARE(changedPixels(plain, v.grabFramebuffer()), 0);
+  }
+
  private:
-  std::unique_ptr<QTemporaryDir> dir_;
-  std::unique_ptr<RecoveryStore> recovery_;
-  std::unique_ptr<DocumentSession> session_;
-  std::unique_ptr<MainWindow> window_;
+  std::unique_ptr<AppWindow> app_;
+  MainWindow* window_ = nullptr;
 };
 
 QTEST_MAIN(View3DTest)
