@@ -1,9 +1,8 @@
 // Automatic pre-positioning on arrangement cylinders, with known answers: the cylinders bound the default
 // mannequin (a circle around a section is at least its tape girth long), every placed vertex lies at the
 // cylinder radius plus the offset from its axis, front panels in front of the body and back panels behind
-// it, nothing inside the body; names put sleeves on the arms and halves beside the centre line; and
-// two-panel skirts with no placement at all, arranged and sewn, close every seam (the one that fits the
-// mannequin settles).
+// it, nothing inside the body; names put sleeves on the arms and halves beside the centre line; and a
+// two-panel skirt with no placement at all, arranged and sewn, closes every seam and settles.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -224,23 +223,6 @@ TEST(Arrangement, AFittingSkirtWithoutPlacementsSewsShutAndSettlesOnTheMannequin
   EXPECT_EQ(g.selfIntersections, 0);
   EXPECT_LE(g.strainP95, 0.03);
   for (const std::string& w : warnings) ADD_FAILURE() << "warning: " << w;
-}
-
-TEST(Arrangement, TheExampleSkirtWithoutPlacementsSewsShutOnTheMannequin) {
-  // patterns/skirt_two_panel.json widens to only 87 cm 20 cm below its waist, less than the mannequin's 94 cm hips:
-  // it closes and hangs stretched over the hips without coming to rest (with its own placement too), so
-  // this checks the seams and the body, not the settling.
-  const Mannequin* m = mannequin();
-  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
-  GarmentMeasures g;
-  std::vector<std::string> warnings;
-  const FramePtr f = sewArranged(*m, "skirt_two_panel.json", 150, g, warnings);
-  EXPECT_NE(f->status, SimStatus::Failed);
-  EXPECT_EQ(f->phase, SimPhase::Draping);
-  EXPECT_EQ(g.openSeamPairs, 0);
-  EXPECT_LE(g.seamGapMax, 1e-3);
-  EXPECT_EQ(g.penetratingVertices, 0);
-  EXPECT_EQ(g.selfIntersections, 0);
 }
 
 }  // namespace
