@@ -11,6 +11,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "body_dock.h"
 #include "log_dock.h"
 #include "measurements_dock.h"
 #include "mesh_preview.h"
@@ -212,6 +213,13 @@ void MainWindow::buildSewing() {
   tabifyDockWidget(properties_, sewing_);
   properties_->raise();
   connect(sewing_, &SewingDock::message, log_, &LogDock::append);
+  body_ = new BodyDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, body_);
+  tabifyDockWidget(properties_, body_);
+  properties_->raise();
+  connect(body_, &BodyDock::message, log_, &LogDock::append);
+  connect(body_, &BodyDock::bodyChosen, sewing_, &SewingDock::useBody);
+  connect(sewing_, &SewingDock::bodyShown, body_, &BodyDock::showMeasurements);
   plots_ = new PlotsDock(sewing_->controller(), this);
   addDockWidget(Qt::BottomDockWidgetArea, plots_);
   tabifyDockWidget(log_, plots_);
@@ -249,6 +257,7 @@ void MainWindow::buildSewing() {
   strainMap_->setToolTip(tr("Colour the garment by how far the cloth is stretched against its pattern"));
   connect(strainMap_, &QAction::toggled, view3d_, &GarmentView3D::setStrainMap);
   viewMenu_->addAction(sewing_->toggleViewAction());
+  viewMenu_->addAction(body_->toggleViewAction());
   viewMenu_->addAction(plots_->toggleViewAction());
 }
 

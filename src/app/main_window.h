@@ -22,6 +22,7 @@ class MeasurementsDock;
 class GarmentView3D;
 class SewingDock;
 class PlotsDock;
+class BodyDock;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   GarmentView3D& view3d() { return *view3d_; }
   SewingDock& sewingDock() { return *sewing_; }
   PlotsDock& plotsDock() { return *plots_; }
+  BodyDock& bodyDock() { return *body_; }
   /// View → 3D Strain Map (checkable).
   QAction* strainMapAction() { return strainMap_; }
   /// Shows the 2D pattern (0) or the 3D garment (1).
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   GarmentView3D* view3d_;
   SewingDock* sewing_ = nullptr;
   PlotsDock* plots_ = nullptr;
+  BodyDock* body_ = nullptr;
   QAction* strainMap_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QGridLayout>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
 #include <algorithm>
 #include <cmath>
@@ -19,10 +20,12 @@ PlotsDock::PlotsDock(SewingController& controller, QWidget* parent)
   auto* layout = new QGridLayout(grid_);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
-  charts_.push_back(makeChart(tr("Energy"), "J", {tr("structural"), tr("bending")}));
-  charts_.push_back(makeChart(tr("Average sewing force"), "N", {tr("sewing force")}));
-  charts_.push_back(makeChart(tr("Seam gap"), "mm", {tr("mean"), tr("largest")}));
-  charts_.push_back(makeChart(tr("Moving vertices"), "%", {tr("moving")}));
+  // Energy and seam gap fall by decades (the first frames' spike would flatten everything after it on
+  // a linear axis), so they get logarithmic axes, cut at a floor below anything that matters.
+  charts_.push_back(makeChart(tr("Energy"), "J", {tr("structural"), tr("bending")}, Scale::Log, 1e-6));
+  charts_.push_back(makeChart(tr("Average sewing force"), "N", {tr("sewing force")}, Scale::Linear, 0.0));
+  charts_.push_back(makeChart(tr("Seam gap"), "mm", {tr("mean"), tr("largest")}, Scale::Log, 1e-3));
+  charts_.push_back(makeChart(tr("Moving vertices"), "%", {tr("moving")}, Scale::Percent, 0.0));
   for (std::size_t i = 0; i < charts_.size(); ++i)
     layout->addWidget(charts_[i].view, static_cast<int>(i / 2), static_cast<int>(i % 2));
   auto* body = new QWidget;
@@ -41,7 +44,8 @@ PlotsDock::PlotsDock(SewingController& controller, QWidget* parent)
   connect(&controller_, &SewingController::updated, throttle, &Throttle::request);
 }
 
-PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit, const QStringList& names) {
+PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit, const QStringList& names, Scale scale,
+                                      double floor) {
   auto* chart = new QChart;
   chart->setTitle(title);
   chart->setMargins(QMargins(2, 2, 2, 2));
@@ -50,12 +54,22 @@ PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit,
   auto* x = new QValueAxis;
   x->setTitleText(tr("frame"));
   x->setLabelFormat("%d");
-  auto* y = new QValueAxis;
+  QAbstractAxis* y = nullptr;
+  if (scale == Scale::Log) {
+    auto* log = new QLogValueAxis;
+    log->setLabelFormat("%.0e");
+    log->setMinorTickCount(0);
+    y = log;
+  } else {
+    auto* linear = new QValueAxis;
+    linear->setLabelFormat("%.3g");
+    if (scale == Scale::Percent) linear->setRange(0.0, 100.0);
+    y = linear;
+  }
   y->setTitleText(unit);
-  y->setLabelFormat("%.3g");
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
-  Chart c{new QChartView(chart), {}, 0.0, 0.0};
+  Chart c{new QChartView(chart), {}, scale, floor};
   c.view->setRenderHint(QPainter::Antialiasing);
   c.view->setMinimumSize(220, 170);
   for (int i = 0; i < names.size(); ++i) {
@@ -72,13 +86,18 @@ PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit,
 
 namespace {
 
-// The smallest 1, 2 or 5 × 10ᵏ at least `v`: axis ends that change only when a curve outgrows them.
+// The next multiple of a tenth of the 1, 2 or 5 × 10ᵏ above `v` (101 → 120, 0.43 → 0.45): axis ends
+// that change only when a curve outgrows them, and leave it little empty room.
 double roundUp(double v) {
   if (v <= 0.0) return 1.0;
   const double decade = std::pow(10.0, std::floor(std::log10(v)));
-  for (double step : {1.0, 2.0, 5.0})
-    if (step * decade >= v) return step * decade;
-  return 10.0 * decade;
+  double step = 10.0 * decade;
+  for (double s : {1.0, 2.0, 5.0})
+    if (s * decade >= v) {
+      step = s * decade;
+      break;
+    }
+  return std::ceil(v / (0.1 * step) - 1e-9) * 0.1 * step;
 }
 
 }  // namespace
@@ -90,8 +109,7 @@ void PlotsDock::refresh() {
     // A new run: start the plots over.
     for (Chart& c : charts_) {
       for (QLineSeries* s : c.series) s->clear();
-      c.yMax = 0.0;
-      c.yEnd = 0.0;
+      c.yMin = c.yMax = c.yStart = c.yEnd = 0.0;
     }
     shown_ = 0;
     xMax_ = 1;
@@ -110,8 +128,11 @@ void PlotsDock::refresh() {
                                      {m.sewingForceMean, 0.0},
                                      {m.seamGapMean * 1e3, m.seamGapMax * 1e3},
                                      {m.movingFraction * 100.0, 0.0}};
-        curve.append(QPointF(p.frame, values[c][s]));
-        charts_[c].yMax = std::max(charts_[c].yMax, values[c][s]);
+        Chart& chart = charts_[c];
+        const double v = chart.scale == Scale::Log ? std::max(values[c][s], chart.floor) : values[c][s];
+        curve.append(QPointF(p.frame, v));
+        chart.yMax = std::max(chart.yMax, v);
+        chart.yMin = chart.yMin > 0.0 ? std::min(chart.yMin, v) : v;
       }
       charts_[c].series[s]->replace(curve);
     }
@@ -123,8 +144,17 @@ void PlotsDock::refresh() {
   for (Chart& c : charts_) {
     QChart* chart = c.view->chart();
     if (xEnd != xEnd_) chart->axes(Qt::Horizontal).front()->setRange(0, xEnd);
-    const double yEnd = roundUp(1.05 * c.yMax);
-    if (yEnd != c.yEnd) chart->axes(Qt::Vertical).front()->setRange(0, yEnd);
+    double yStart = 0.0, yEnd = 0.0;
+    if (c.scale == Scale::Log) {
+      yStart = std::pow(10.0, std::floor(std::log10(c.yMin)));
+      yEnd = std::pow(10.0, std::ceil(std::log10(c.yMax * 1.05)));
+    } else if (c.scale == Scale::Linear) {
+      yEnd = roundUp(1.05 * c.yMax);
+    } else {
+      continue;  // percent: 0 to 100 always
+    }
+    if (yStart != c.yStart || yEnd != c.yEnd) chart->axes(Qt::Vertical).front()->setRange(yStart, yEnd);
+    c.yStart = yStart;
     c.yEnd = yEnd;
   }
   xEnd_ = xEnd;

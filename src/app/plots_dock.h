@@ -24,13 +24,16 @@ class PlotsDock : public QDockWidget {
   bool exportImage(const QString& path);
 
  private:
+  enum class Scale { Linear, Log, Percent };
   struct Chart {
     QChartView* view;
     std::vector<QLineSeries*> series;
-    double yMax = 0.0;
-    double yEnd = 0.0;  // the vertical axis's end as shown
+    Scale scale = Scale::Linear;
+    double floor = 0.0;  // log axes: values below are drawn here
+    double yMin = 0.0, yMax = 0.0;
+    double yStart = 0.0, yEnd = 0.0;  // the vertical axis as shown
   };
-  Chart makeChart(const QString& title, const QString& unit, const QStringList& names);
+  Chart makeChart(const QString& title, const QString& unit, const QStringList& names, Scale scale, double floor);
   void refresh();
 
   SewingController& controller_;

@@ -70,9 +70,13 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
   connect(reset_, &QAction::triggered, controller_, &SewingController::reset);
   connect(stop_, &QAction::triggered, controller_, &SewingController::stop);
   connect(wireframe_, &QCheckBox::toggled, &view_, &GarmentView3D::setWireframe);
-  // Frames are shown at display rate (about 30 per second) however fast the solver publishes them.
+  // Frames are shown at display rate (about 30 per second) however fast the solver publishes them;
+  // a change of state (paused, finished, ready after Reset) at once, so the actions follow it.
   auto* show = new Throttle(33, [this] { onUpdated(); }, this);
-  connect(controller_, &SewingController::updated, show, &Throttle::request);
+  connect(controller_, &SewingController::updated, this, [this, show] {
+    if (controller_->state() != shownState_) onUpdated();
+    else show->request();
+  });
 
   // Edits and a new particle distance re-place the garment, unless a run is under way (Reset then does).
   debounce_.setSingleShot(true);
@@ -89,9 +93,12 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
 bool SewingDock::prepare() {
   debounce_.stop();
   const PatternDocument& doc = session_.document();
-  const QString bodyPath = bodyPathFor(doc, session_.filePath());
+  QString bodyPath = bodyPathFor(doc, session_.filePath());
   std::shared_ptr<const TriMesh> body;
-  if (!bodyPath.isEmpty()) {
+  if (chosenBody_) {
+    body = chosenBody_;
+    bodyPath = chosenName_;
+  } else if (!bodyPath.isEmpty()) {
     auto& cached = bodies_[bodyPath];
     if (!cached) {
       Diagnostics diag;
@@ -110,7 +117,11 @@ bool SewingDock::prepare() {
     emit message(tr("Nothing to sew: the document does not mesh"), true);
     return false;
   }
-  view_.setBody(body ? *body : TriMesh{});
+  if (body != shownBody_) {
+    view_.setBody(body ? *body : TriMesh{});
+    shownBody_ = body;
+    emit bodyShown(body, bodyPath);
+  }
   view_.setGarment(scene_.mesh.triangles, scene_.mesh.panelOf, scene_.setup.positions, scene_.setup.flat);
   controller_->load(scene_.setup, body);
   loaded_ = true;
@@ -121,6 +132,13 @@ bool SewingDock::prepare() {
                false);
   updateActions();
   return true;
+}
+
+void SewingDock::useBody(std::shared_ptr<const TriMesh> body, const QString& name) {
+  chosenBody_ = std::move(body);
+  chosenName_ = name;
+  const auto s = controller_->state();
+  if (loaded_ && s != SewingController::State::Running && s != SewingController::State::Paused) prepare();
 }
 
 void SewingDock::onUpdated() {

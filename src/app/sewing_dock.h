@@ -40,11 +40,16 @@ class SewingDock : public QDockWidget {
  public slots:
   /// Meshes the current document and hands its setup to the controller (shown at its start positions).
   bool prepare();
+  /// Sews onto `body` from now on (null: the pattern's own body); re-places the garment unless a run is
+  /// under way.
+  void useBody(std::shared_ptr<const TriMesh> body, const QString& name);
 
  signals:
   void message(const QString& text, bool isError);
   /// A frame arrived from the solver (after the 3D view was given it).
   void frameShown(const sim::FramePtr& frame);
+  /// The garment was placed around a body other than the last one (null: none).
+  void bodyShown(std::shared_ptr<const TriMesh> body, const QString& name);
 
  private:
   void onUpdated();
@@ -63,6 +68,9 @@ class SewingDock : public QDockWidget {
   bool loaded_ = false;
   SewingController::State shownState_ = SewingController::State::Empty;
   std::map<QString, std::shared_ptr<const TriMesh>> bodies_;  // by file, loaded once
+  std::shared_ptr<const TriMesh> chosenBody_;  // from the Body dock; null: the pattern's own
+  QString chosenName_;
+  std::shared_ptr<const TriMesh> shownBody_;
 };
 
 }  // namespace seamster::app

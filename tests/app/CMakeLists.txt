@@ -26,5 +26,8 @@ seamster_app_test(test_app_crash_recovery)
 add_dependencies(test_app_crash_recovery seamster)
 seamster_app_test(test_app_view3d)
 seamster_app_test(test_app_sewing)
+seamster_app_test(test_app_body)
+# Loading, measuring and building mannequins take seconds each, more on the shared, loaded machine.
+set_tests_properties(test_app_body PROPERTIES TIMEOUT 300)
 # Three sewing runs of the skirt on a shared, loaded machine take minutes.
 set_tests_properties(test_app_sewing PROPERTIES TIMEOUT 900)

@@ -110,17 +110,21 @@ class SewingTest : public QObject {
     dock.resetAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Ready, kRunTimeoutMs);
     QCOMPARE(c.latestFrame()->frame, 0);
+    QTRY_VERIFY(dock.sewAction()->isEnabled());  // as a user would wait for the button
     dock.sewAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame >= 20, kRunTimeoutMs);
+    QTRY_VERIFY(dock.pauseAction()->isEnabled());
     dock.pauseAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Paused, kRunTimeoutMs);
     const int paused = c.latestFrame()->frame;
     QTest::qWait(200);
     QCOMPARE(c.latestFrame()->frame, paused);  // held
     for (int i = 1; i <= 3; ++i) {
+      QTRY_VERIFY(dock.stepAction()->isEnabled());
       dock.stepAction()->trigger();
       QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame == paused + i, kRunTimeoutMs);
     }
+    QTRY_VERIFY(dock.sewAction()->isEnabled());
     dock.sewAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Finished, kRunTimeoutMs);
     const std::vector<Vec3>& again = c.latestFrame()->positions;
