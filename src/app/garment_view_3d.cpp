@@ -74,6 +74,7 @@ SceneRequest GarmentView3D::describe() {
 void GarmentView3D::setBody(const TriMesh& body) {
   body_ = std::make_shared<const TriMesh>(body);
   changed();
+  emit surfacesChanged();
 }
 
 void GarmentView3D::setGarment(std::vector<Triangle> triangles, std::vector<int> panelOf, std::vector<Vec3> positions,
@@ -89,6 +90,7 @@ void GarmentView3D::setGarment(std::vector<Triangle> triangles, std::vector<int>
   garment_ = std::move(g);
   frame_.reset();
   changed();
+  emit surfacesChanged();
 }
 
 void GarmentView3D::setFrame(sim::FramePtr frame) {

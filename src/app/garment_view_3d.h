@@ -83,6 +83,8 @@ class GarmentView3D : public QWidget {
  signals:
   /// A click (no drag) on a surface with Ctrl held: used to pick points for measuring.
   void picked(const SurfacePick& pick);
+  /// A new body or garment: picked vertex numbers no longer mean the same points.
+  void surfacesChanged();
 
  protected:
   void paintEvent(QPaintEvent* e) override;

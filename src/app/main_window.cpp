@@ -20,6 +20,7 @@
 #include "plots_dock.h"
 #include "sewing_dock.h"
 #include "seams_dock.h"
+#include "surface_path.h"
 #include "seamster/pattern/panel_geometry.h"
 
 namespace seamster::app {
@@ -251,6 +252,12 @@ void MainWindow::buildSewing() {
   add3d(tr("3D &Side"), tr("Ctrl+2"), [this] { view3d_->setView(ViewDirection::Side); });
   add3d(tr("3D &Back"), tr("Ctrl+3"), [this] { view3d_->setView(ViewDirection::Back); });
   add3d(tr("3D F&it"), tr("Ctrl+4"), [this] { view3d_->fit(); });
+  surfacePath_ = new SurfacePath(*view3d_, this);
+  connect(surfacePath_, &SurfacePath::message, this, [this](const QString& text, bool isError) {
+    log_->append(text, isError);
+    statusBar()->showMessage(text, 8000);
+  });
+  add3d(tr("3D &Clear Picks"), tr("Ctrl+6"), [this] { surfacePath_->clear(); });
   strainMap_ = viewMenu_->addAction(tr("3D S&train Map"));
   strainMap_->setCheckable(true);
   strainMap_->setShortcut(QKeySequence(tr("Ctrl+5")));

@@ -23,6 +23,7 @@ class GarmentView3D;
 class SewingDock;
 class PlotsDock;
 class BodyDock;
+class SurfacePath;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -40,6 +41,8 @@ class MainWindow : public QMainWindow {
   SewingDock& sewingDock() { return *sewing_; }
   PlotsDock& plotsDock() { return *plots_; }
   BodyDock& bodyDock() { return *body_; }
+  /// The points Ctrl+clicked in the 3D view and the shortest path through them.
+  SurfacePath& surfacePath() { return *surfacePath_; }
   /// View → 3D Strain Map (checkable).
   QAction* strainMapAction() { return strainMap_; }
   /// Shows the 2D pattern (0) or the 3D garment (1).
@@ -79,6 +82,7 @@ class MainWindow : public QMainWindow {
   SewingDock* sewing_ = nullptr;
   PlotsDock* plots_ = nullptr;
   BodyDock* body_ = nullptr;
+  SurfacePath* surfacePath_ = nullptr;
   QAction* strainMap_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

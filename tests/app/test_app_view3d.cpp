@@ -7,6 +7,7 @@
 #include "ray_pick.h"
 #include "sewing_dock.h"
 #include "strain_map.h"
+#include "surface_path.h"
 
 using namespace seamster;
 using namespace seamster::app;
@@ -157,6 +158,100 @@ class View3DTest : public QObject {
     window_->strainMapAction()->trigger();
     QVERIFY(!v.strainMap());
     QCOMPARE(changedPixels(plain, v.grabFramebuffer()), 0);
+  }
+
+  void aRayHitsTheNearestTriangle() {
+    // Two unit squares, at z = 0 and z = −1.
+    const std::vector<Vec3> p{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, -1}, {1, 0, -1}, {1, 1, -1}, {0, 1, -1}};
+    const std::vector<Triangle> t{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}};
+    const auto down = castRay(p, t, Vec3(0.2, 0.3, 1.0), Vec3(0, 0, -1));
+    QVERIFY(down);
+    QCOMPARE(down->distance, 1.0);
+    QCOMPARE(down->triangle, 1);
+    QVERIFY((down->point - Vec3(0.2, 0.3, 0.0)).norm() < 1e-15);
+    QCOMPARE(down->vertex, 0);  // the hit triangle's corner nearest (0.2, 0.3)
+    const auto up = castRay(p, t, Vec3(0.9, 0.2, -2.0), Vec3(0, 0, 1));  // from below: the lower square
+    QVERIFY(up);
+    QCOMPARE(up->distance, 1.0);
+    QCOMPARE(up->vertex, 5);
+    QVERIFY(!castRay(p, t, Vec3(2.0, 2.0, 1.0), Vec3(0, 0, -1)));  // beside both
+    QVERIFY(!castRay(p, t, Vec3(0.2, 0.3, 1.0), Vec3(0, 0, 1)));   // pointing away
+  }
+
+  void ctrlClicksPickVerticesAndTheShortestPathIsDrawn() {
+    GarmentView3D& v = window_->view3d();
+    SurfacePath& path = window_->surfacePath();
+    v.setView(ViewDirection::Front);
+    v.grabFramebuffer();
+    const SewingScene& scene = window_->sewingDock().scene();
+    const std::vector<Vec3>& x = v.garmentPositions();
+    // Two vertices of the front panel, a third and two thirds across its bounding box.
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (scene.mesh.panelOf[i] == 0) {
+        lo = lo.cwiseMin(x[i]);
+        hi = hi.cwiseMax(x[i]);
+      }
+    const auto nearestOnFront = [&](const Vec3& target) {
+      int best = -1;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (scene.mesh.panelOf[i] == 0 &&
+            (best < 0 || (x[i] - target).head<2>().norm() < (x[static_cast<std::size_t>(best)] - target).head<2>().norm()))
+          best = static_cast<int>(i);
+      return best;
+    };
+    const int a = nearestOnFront(lo + 0.3 * (hi - lo)), b = nearestOnFront(lo + 0.7 * (hi - lo));
+    const auto click = [&](const Vec3& p) {
+      QTest::mouseClick(&v, Qt::LeftButton, Qt::ControlModifier, v.project(p).toPoint());
+    };
+    click(x[static_cast<std::size_t>(a)]);
+    click(x[static_cast<std::size_t>(b)]);
+    QCOMPARE(path.mesh(), std::optional(SurfacePick::Mesh::Garment));
+    QCOMPARE(path.picks(), std::vector<int>({a, b}));
+    // The placed panel is flat, so the geodesic is the straight line; a path along the edges of a
+    // mesh of near-equilateral triangles is at most 2/√3 of it (zig-zagging at 30° to the line).
+    const double straight = (x[static_cast<std::size_t>(a)] - x[static_cast<std::size_t>(b)]).norm();
+    qInfo("garment path: %zu vertices, %.1f mm along the edges, %.1f mm straight (ratio %.3f)", path.path().size(),
+          path.length() * 1e3, straight * 1e3, path.length() / straight);
+    QCOMPARE(path.path().front(), a);
+    QCOMPARE(path.path().back(), b);
+    QVERIFY(path.length() >= straight * (1.0 - 1e-12));
+    QVERIFY(path.length() <= straight * 2.0 / std::sqrt(3.0));
+    // The path is drawn on the cloth in its colour, and the picks are marked.
+    const QImage shot = v.grabFramebuffer();
+    QVERIFY(shot.save(screenshotPath("view3d_path_garment.png")));
+    const QPointF middle = v.project(x[static_cast<std::size_t>(path.path()[path.path().size() / 2])]);
+    QVERIFY2(hasColour(shot, QRect(middle.toPoint() - QPoint(4, 4), QSize(9, 9)), QColor(0xe0, 0x7b, 0x00), 10),
+             "no path colour at the path's middle vertex");
+
+    // On the body: two points across the chest, the path over its curve.
+    const std::vector<Vec3>& body = v.body().vertices;
+    const auto frontMost = [&](double atX) {
+      int best = -1;
+      for (std::size_t i = 0; i < body.size(); ++i)
+        if (std::abs(body[i].x() - atX) < 0.015 && body[i].y() > 1.22 && body[i].y() < 1.28 &&
+            (best < 0 || body[i].z() > body[static_cast<std::size_t>(best)].z()))
+          best = static_cast<int>(i);
+      return best;
+    };
+    const int c = frontMost(-0.07), d = frontMost(0.07);
+    QVERIFY(c >= 0 && d >= 0);
+    click(body[static_cast<std::size_t>(c)]);
+    click(body[static_cast<std::size_t>(d)]);
+    QCOMPARE(path.mesh(), std::optional(SurfacePick::Mesh::Body));
+    QCOMPARE(path.picks().size(), std::size_t(2));
+    for (std::size_t k = 0; k < 2; ++k)  // the picked vertices are where the clicks were (a pixel is ~4 mm)
+      QVERIFY((body[static_cast<std::size_t>(path.picks()[k])] - body[static_cast<std::size_t>(k == 0 ? c : d)]).norm() <
+              0.012);
+    const Vec3 p0 = body[static_cast<std::size_t>(path.picks()[0])], p1 = body[static_cast<std::size_t>(path.picks()[1])];
+    qInfo("body path: %zu vertices, %.1f mm along the surface, %.1f mm straight", path.path().size(),
+          path.length() * 1e3, (p1 - p0).norm() * 1e3);
+    QVERIFY(path.length() >= (p1 - p0).norm());
+    QVERIFY(path.length() <= 1.3 * (p1 - p0).norm());
+    QVERIFY(v.grabFramebuffer().save(screenshotPath("view3d_path_body.png")));
+    path.clear();
+    QVERIFY(path.path().empty());
+    QVERIFY(!hasColour(v.grabFramebuffer(), QRect(0, 0, v.width(), v.height()), QColor(0xe0, 0x7b, 0x00), 3));
   }
 
  private:
