@@ -31,6 +31,21 @@ GarmentMeasures measureGarment(const Solver& solver, const SimFrame& frame) {
   m.seamGapMax = frame.measures.seamGapMax;
   m.seamGapMean = frame.measures.seamGapMean;
   m.openSeamPairs = frame.measures.openSeamPairs;
+  for (const SeamPairing& seam : s.seams) {
+    OpenSeam open{seam.name, 0, 0.0, Vec3::Zero()};
+    for (size_t i = 0; i < seam.sideA.size() && i < seam.sideB.size(); ++i) {
+      const Vec3& a = frame.positions[seam.sideA[i]];
+      const Vec3& b = frame.positions[seam.sideB[i]];
+      const double gap = (a - b).norm();
+      if (gap <= s.stop.openGap) continue;
+      ++open.openPairs;
+      if (gap > open.gapMax) {
+        open.gapMax = gap;
+        open.widestAt = 0.5 * (a + b);
+      }
+    }
+    if (open.openPairs > 0) m.openSeams.push_back(open);
+  }
   for (const Vec3& p : frame.positions) {
     double deepest = 0.0;
     for (const ColliderPtr& c : s.colliders) deepest = std::max(deepest, -c->sample(p).distance);

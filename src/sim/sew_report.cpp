@@ -49,6 +49,14 @@ std::string reportJson(const SewReport& r) {
     << "    \"seam_gap_max_mm\": " << number(m.seamGapMax * 1e3) << ",\n"
     << "    \"seam_gap_mean_mm\": " << number(m.seamGapMean * 1e3) << ",\n"
     << "    \"open_seam_pairs\": " << m.openSeamPairs << ",\n"
+    << "    \"open_seams\": [";
+  for (size_t i = 0; i < m.openSeams.size(); ++i) {
+    const OpenSeam& seam = m.openSeams[i];
+    o << (i ? ",\n      " : "\n      ") << "{\"name\": " << quoted(seam.name) << ", \"open_pairs\": " << seam.openPairs
+      << ", \"gap_max_mm\": " << number(seam.gapMax * 1e3) << ", \"widest_at_mm\": [" << number(seam.widestAt.x() * 1e3)
+      << ", " << number(seam.widestAt.y() * 1e3) << ", " << number(seam.widestAt.z() * 1e3) << "]}";
+  }
+  o << (m.openSeams.empty() ? "" : "\n    ") << "],\n"
     << "    \"body_penetrating_vertices\": " << m.penetratingVertices << ",\n"
     << "    \"body_penetration_max_mm\": " << number(m.penetrationMax * 1e3) << ",\n"
     << "    \"self_intersections\": " << m.selfIntersections << ",\n"

@@ -4,6 +4,7 @@
 // once every seam is closed, coincident points become one vertex).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "seamster/mesh/tri_mesh.h"
@@ -12,10 +13,20 @@
 
 namespace seamster::sim {
 
+/// A seam some of whose pairs are still apart at the end: which, how many, how far, and where (so a pattern
+/// maker can find it on the body: the midpoint of its widest pair).
+struct OpenSeam {
+  std::string name;
+  int openPairs = 0;
+  double gapMax = 0.0;  ///< m
+  Vec3 widestAt = Vec3::Zero();  ///< m
+};
+
 struct GarmentMeasures {
   double seamGapMax = 0.0;   ///< m
   double seamGapMean = 0.0;  ///< m
   int openSeamPairs = 0;
+  std::vector<OpenSeam> openSeams;  ///< in the setup's seam order, only those with an open pair
   int penetratingVertices = 0;   ///< vertices inside a collider's surface (signed distance < 0)
   double penetrationMax = 0.0;   ///< m, deepest of them
   int selfIntersections = 0;     ///< pairs of triangles of the merged mesh, sharing no vertex, that intersect
