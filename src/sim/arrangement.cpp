@@ -265,34 +265,76 @@ std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSet
   return slots;
 }
 
+namespace {
+
+// A panel in its own 2D frame: `up` runs up the cylinder's axis, `across` around it; the extents along both.
+struct PanelFrame {
+  Vec2 up = Vec2(0.0, 1.0), across = Vec2(1.0, 0.0);
+  double top = -1e300, bottom = 1e300, lo = 1e300, hi = -1e300;
+  bool empty() const { return top < bottom; }
+};
+
+PanelFrame panelFrame(const SimSetup& setup, const Panel& panel, int p, const ArrangementCylinder& c) {
+  PanelFrame f;
+  // +y, or for a placed panel the 2D direction its placement turns nearest to up the axis (a sleeve may be
+  // drawn along x).
+  if (!(panel.placement == Placement{})) {
+    const Vec3 local = rotationMatrix(panel.placement).transpose() * -c.axis;
+    if (Vec2(local.x(), local.y()).norm() > 0.3) f.up = Vec2(local.x(), local.y()).normalized();
+  }
+  f.across = Vec2(f.up.y(), -f.up.x());  // (across, up) turn like (x, y): the right side stays outwards
+  for (int v = 0; v < setup.vertexCount(); ++v)
+    if (setup.panelOf[v] == p) {
+      f.top = std::max(f.top, setup.flat[v].dot(f.up));
+      f.bottom = std::min(f.bottom, setup.flat[v].dot(f.up));
+      f.lo = std::min(f.lo, setup.flat[v].dot(f.across));
+      f.hi = std::max(f.hi, setup.flat[v].dot(f.across));
+    }
+  return f;
+}
+
+}  // namespace
+
 void arrangePanels(SimSetup& setup, const PatternDocument& doc, const ArrangementCylinders& cylinders,
                    const ArrangeOptions& options, Diagnostics* diagnostics) {
   const std::vector<PanelSlot> slots = choosePanelSlots(doc, setup, cylinders);
   const int np = static_cast<int>(doc.panels.size());
-  std::array<std::array<double, 4>, 5> wrapped{};  // per cylinder and way of hanging, the panels' summed widths
+  std::vector<PanelFrame> frames;
+  // Panels hung side by side: the same cylinder, hung the same way. Their summed widths say whether they fit.
+  const auto group = [&](int p) { return 4 * static_cast<int>(slots[p].part) + static_cast<int>(slots[p].hang); };
+  std::array<double, 20> wrapped{};
+  for (int p = 0; p < np; ++p) {
+    frames.push_back(panelFrame(setup, doc.panels[p], p, cylinders[slots[p].part]));
+    if (!frames.back().empty()) wrapped[group(p)] += frames.back().hi - frames.back().lo;
+  }
+  // Panels wider together than the circumference overlap where they meet (a flared hem). Coincident layers
+  // would have to pass through each other to close their seams, so every second panel round the cylinder is
+  // bent on one layer gap further out: an inner edge then reaches its partner under the outer layer.
+  std::vector<double> layer(static_cast<size_t>(np), 0.0);
+  for (int g = 0; g < 20; ++g) {
+    const BodyPart part = static_cast<BodyPart>(g / 4);
+    const double circumference = 2.0 * kPi * (cylinders[part].radius + options.offset);
+    if (!(wrapped[g] > circumference)) continue;
+    std::vector<std::pair<double, int>> round;  // (azimuth in [0, 2π), panel)
+    for (int p = 0; p < np; ++p)
+      if (group(p) == g && !frames[p].empty()) round.emplace_back(std::remainder(slots[p].azimuth - kPi, 2.0 * kPi) + kPi, p);
+    std::sort(round.begin(), round.end());
+    for (size_t k = 0; k < round.size(); ++k) layer[round[k].second] = (k % 2) * options.layerGap;
+    if (diagnostics)
+      diagnostics->warning("/panels", "panels hung side by side around the " + std::string(toString(part)) +
+                                          " are together " + std::to_string(static_cast<int>(1e3 * wrapped[g])) +
+                                          " mm wide, more than the " +
+                                          std::to_string(static_cast<int>(1e3 * circumference)) +
+                                          " mm round cylinder: they overlap where they meet (every second one is "
+                                          "placed one layer further out)");
+  }
   for (int p = 0; p < np; ++p) {
     const PanelSlot& slot = slots[p];
+    const PanelFrame& f = frames[p];
+    if (f.empty()) continue;
     const ArrangementCylinder& c = cylinders[slot.part];
-    const double r = c.radius + options.offset;
-    // The panel's own up direction in 2D: +y, or for a placed panel the 2D direction its placement turns
-    // nearest to up the cylinder's axis (a sleeve may be drawn along x).
-    Vec2 up(0.0, 1.0);
-    if (!(doc.panels[p].placement == Placement{})) {
-      const Vec3 local = rotationMatrix(doc.panels[p].placement).transpose() * -c.axis;
-      if (Vec2(local.x(), local.y()).norm() > 0.3) up = Vec2(local.x(), local.y()).normalized();
-    }
-    const Vec2 across(up.y(), -up.x());  // (across, up) turn like (x, y): the right side stays outwards
-    double top = -1e300, bottom = 1e300, lo = 1e300, hi = -1e300;
-    for (int v = 0; v < setup.vertexCount(); ++v)
-      if (setup.panelOf[v] == p) {
-        top = std::max(top, setup.flat[v].dot(up));
-        bottom = std::min(bottom, setup.flat[v].dot(up));
-        lo = std::min(lo, setup.flat[v].dot(across));
-        hi = std::max(hi, setup.flat[v].dot(across));
-      }
-    if (top < bottom) continue;  // a panel without vertices
-    wrapped[static_cast<int>(slot.part)][static_cast<int>(slot.hang)] += hi - lo;
-    if (hi - lo > 2.0 * kPi * r && diagnostics)
+    const double r = c.radius + options.offset + layer[p];
+    if (f.hi - f.lo > 2.0 * kPi * r && diagnostics)
       diagnostics->warning("/panels/" + std::to_string(p),
                            "panel '" + doc.panels[p].name + "' is wider than the " + toString(slot.part) +
                                " cylinder's circumference and overlaps itself when wrapped");
@@ -301,26 +343,14 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
       case PanelHang::FromNeck:
       case PanelHang::FromShoulder: topDown = 0.0; break;  // the cylinders' origins
       case PanelHang::FromWaist: topDown = slot.part == BodyPart::Torso ? cylinders.waistDown : 0.0; break;
-      case PanelHang::AboveWaist: topDown = cylinders.waistDown - (top - bottom); break;
+      case PanelHang::AboveWaist: topDown = cylinders.waistDown - (f.top - f.bottom); break;
     }
-    const double reference = slot.halfTowards > 0 ? lo : slot.halfTowards < 0 ? hi : 0.5 * (lo + hi);
+    const double reference = slot.halfTowards > 0 ? f.lo : slot.halfTowards < 0 ? f.hi : 0.5 * (f.lo + f.hi);
     for (int v = 0; v < setup.vertexCount(); ++v)
       if (setup.panelOf[v] == p) {
-        const double theta = slot.azimuth + (setup.flat[v].dot(across) - reference) / r;
-        setup.positions[v] = c.at(theta, topDown + top - setup.flat[v].dot(up), r);
+        const double theta = slot.azimuth + (setup.flat[v].dot(f.across) - reference) / r;
+        setup.positions[v] = c.at(theta, topDown + f.top - setup.flat[v].dot(f.up), r);
       }
-  }
-  // Panels wider together than the circumference overlap where they meet (a flared hem): sewing then starts
-  // from crossed layers, which cloth–cloth proximity cannot undo. Say so; a cone would fit them.
-  for (int part = 0; part < 5; ++part) {
-    const double circumference = 2.0 * kPi * (cylinders.parts[part].radius + options.offset);
-    for (double width : wrapped[part])
-      if (width > circumference && diagnostics)
-        diagnostics->warning("/panels", "panels hung side by side around the " +
-                                            std::string(toString(static_cast<BodyPart>(part))) + " are together " +
-                                            std::to_string(static_cast<int>(1e3 * width)) + " mm wide, more than the " +
-                                            std::to_string(static_cast<int>(1e3 * circumference)) +
-                                            " mm round cylinder: they overlap where they meet");
   }
   setup.touchingPanels = touchingPanelPairs(setup);
 }

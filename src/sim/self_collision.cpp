@@ -173,10 +173,14 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, Wo
   // Each edge is hashed into the cells its box grown by the thickness covers; an edge then looks only in
   // the cells its own box covers: a closest point within the thickness lies in one of them.
   edgeEntries_.clear();
+  edgeLo_.resize(edges_.size());
+  edgeHi_.resize(edges_.size());
   for (int e = 0; e < ne; ++e) {
     const Vec3& p = state.x[edges_[e][0]];
     const Vec3& q = state.x[edges_[e][1]];
-    const Vec3 lo = p.cwiseMin(q).array() - thickness_, hi = p.cwiseMax(q).array() + thickness_;
+    edgeLo_[e] = p.cwiseMin(q);
+    edgeHi_[e] = p.cwiseMax(q);
+    const Vec3 lo = edgeLo_[e].array() - thickness_, hi = edgeHi_[e].array() + thickness_;
     for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
       for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
         for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) edgeEntries_.emplace_back(cellKey(i, j, k), e);
@@ -191,7 +195,7 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, Wo
       found.clear();
       const auto [a0, a1] = edges_[e];
       const Vec3 &p = state.x[a0], &q = state.x[a1];
-      const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+      const Vec3 &lo = edgeLo_[e], &hi = edgeHi_[e];
       for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
         for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
           for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) {
@@ -200,6 +204,12 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, Wo
             for (; it != edgeEntries_.end() && it->first == key; ++it) {
               const int f = it->second;
               if (f == e) continue;
+              // Boxes apart by more than the thickness: too far. A pair sharing several cells is tested only
+              // in the cell holding the low corner of where their boxes meet.
+              const Vec3 fLo = edgeLo_[f].array() - thickness_, fHi = edgeHi_[f].array() + thickness_;
+              if ((lo.array() > fHi.array()).any() || (fLo.array() > hi.array()).any()) continue;
+              const Vec3 meet = lo.cwiseMax(fLo);
+              if (cellOf(meet.x()) != i || cellOf(meet.y()) != j || cellOf(meet.z()) != k) continue;
               const auto [b0, b1] = edges_[f];
               if (!mayTouch_[vertexPanel_[a0] * panelCount_ + vertexPanel_[b0]]) continue;
               if (joined(a0, b0, welds) || joined(a0, b1, welds) || joined(a1, b0, welds) || joined(a1, b1, welds))
@@ -210,9 +220,7 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, Wo
               if (gap.squaredNorm() < thickness2) found.push_back(f);
             }
           }
-      // The search starts at edge e in every cell, so only later edges are listed; one pair may share cells.
-      std::sort(found.begin(), found.end());
-      found.erase(std::unique(found.begin(), found.end()), found.end());
+      std::sort(found.begin(), found.end());  // the search starts at edge e in every cell: later edges only
     }
   });
   int pushed = 0;

@@ -51,6 +51,7 @@ class SelfCollision {
   std::vector<std::array<int, 2>> edges_;    ///< every mesh edge once (the structural springs)
   std::vector<double> inverseMass_;          ///< #V, 0 for pinned vertices
   std::vector<std::pair<std::int64_t, int>> edgeEntries_;  ///< (cell, edge), sorted
+  std::vector<Vec3> edgeLo_, edgeHi_;        ///< this pass's bounding box of every edge
   std::vector<std::vector<int>> edgeContacts_;  ///< per edge, the later edges closer than the thickness
 };
 

@@ -70,12 +70,14 @@ std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSet
                                         const ArrangementCylinders& cylinders);
 
 struct ArrangeOptions {
-  double offset = 0.04;  ///< m between a cylinder and the panels bent onto it (ALGORITHMS.md: a few cm)
+  double offset = 0.04;    ///< m between a cylinder and the panels bent onto it (ALGORITHMS.md: a few cm)
+  double layerGap = 0.02;  ///< m between overlapping panels hung side by side (every second one further out)
 };
 
 /// Bends every panel of `setup` onto its cylinder at radius + offset (positions only; the flat rest shape
-/// is untouched) and recomputes the panel pairs that can touch. Warns about a panel wider than its
-/// cylinder's circumference (it would overlap itself). Penetration of the body is left to the solver,
+/// is untouched) and recomputes the panel pairs that can touch. Panels hung side by side that are wider
+/// together than the circumference overlap: every second one goes one layer gap further out, with a
+/// warning; so does a panel wider than the circumference by itself (it overlaps itself). Penetration of the body is left to the solver,
 /// which pushes any vertex inside a collider out before the first step, with a warning.
 void arrangePanels(SimSetup& setup, const PatternDocument& doc, const ArrangementCylinders& cylinders,
                    const ArrangeOptions& options = {}, Diagnostics* diagnostics = nullptr);
