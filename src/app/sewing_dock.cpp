@@ -43,7 +43,11 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
   edge_->setValue(20.0);
   edge_->setSuffix(" mm");
   edge_->setToolTip(tr("Particle distance: the target mesh edge length (thesis §3.3.3)"));
+  // Two lines held whatever the text: a label that resized with each frame's text would lay out the
+  // dock again for every frame.
   status_->setWordWrap(true);
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  status_->setFixedHeight(2 * status_->fontMetrics().lineSpacing() + 4);
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
   auto* form = new QFormLayout;

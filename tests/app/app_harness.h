@@ -12,6 +12,7 @@
 #include <memory>
 #include <thread>
 
+#include "garment_view_3d.h"
 #include "main_window.h"
 #include "pattern_style.h"
 #include "recovery_store.h"
@@ -41,6 +42,8 @@ class AppWindow {
   bool exposed() { return QTest::qWaitForWindowExposed(window_.get()); }
   MainWindow& window() { return *window_; }
   DocumentSession& session() { return *session_; }
+  /// A path in the test's own temporary folder.
+  QString filePath(const QString& name) const { return dir_->filePath(name); }
   /// Destroys the window (joining its worker threads); the session stays.
   void closeWindow() { window_.reset(); }
 
@@ -63,13 +66,28 @@ inline double coverage(const QImage& image, const QRect& r) {
   return static_cast<double>(covered) / (r.width() * r.height());
 }
 
+/// Turns the 3D camera about the body by a left drag of `dragPx` pixels (positive: the view swings to
+/// the body's left) and zooms in by `notches` wheel notches, as a user frames a screenshot.
+inline void turnAndZoom(GarmentView3D& v, int dragPx, int notches) {
+  const QPointF from(v.width() / 2, v.height() / 2), to = from + QPointF(dragPx, 0);
+  QTest::mousePress(&v, Qt::LeftButton, {}, from.toPoint());
+  QMouseEvent move(QEvent::MouseMove, to, v.mapToGlobal(to), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&v, &move);
+  QTest::mouseRelease(&v, Qt::LeftButton, {}, to.toPoint());
+  QWheelEvent wheel(from, v.mapToGlobal(from), QPoint(), QPoint(0, 120 * notches), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QCoreApplication::sendEvent(&v, &wheel);
+}
+
 /// Longest extra wait of a 10 ms timer on the GUI thread: how long the event loop was held up.
 class LatencyProbe : public QObject {
  public:
   LatencyProbe() {
     timer_.setInterval(10);
     connect(&timer_, &QTimer::timeout, this, [this] {
-      worst_ = std::max(worst_, clock_.restart() - 10);
+      const qint64 late = clock_.restart() - 10;
+      worst_ = std::max(worst_, late);
+      if (late > 25) ++lateTicks_;
       ++ticks_;
     });
     clock_.start();
@@ -77,12 +95,14 @@ class LatencyProbe : public QObject {
   }
   qint64 worstMs() const { return worst_; }
   int ticks() const { return ticks_; }
+  /// Ticks more than 25 ms late.
+  int lateTicks() const { return lateTicks_; }
 
  private:
   QTimer timer_;
   QElapsedTimer clock_;
   qint64 worst_ = 0;
-  int ticks_ = 0;
+  int ticks_ = 0, lateTicks_ = 0;
 };
 
 /// Longest oversleep of a plain thread sleeping 10 ms at a time: how late the machine itself woke a
@@ -98,6 +118,8 @@ class SchedulerProbe {
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
             const auto late = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - before).count() - 10;
             if (late > worst_) worst_ = late;
+            ++wakes_;
+            if (late > 25) ++lateWakes_;
           }
         }) {}
   ~SchedulerProbe() { stopNow(); }
@@ -106,10 +128,14 @@ class SchedulerProbe {
     if (thread_.joinable()) thread_.join();
     return worst_;
   }
+  /// After stopNow(): wakes in all, and those more than 25 ms late.
+  int wakes() const { return wakes_; }
+  int lateWakes() const { return lateWakes_; }
 
  private:
   std::atomic<bool> stop_{false};
   std::atomic<qint64> worst_{0};
+  std::atomic<int> wakes_{0}, lateWakes_{0};
   std::thread thread_;  // last: started once the flags exist
 };
 

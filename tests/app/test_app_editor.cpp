@@ -3,12 +3,9 @@
 // empty document and redone, the document compared with the recorded state at every step; then saved,
 // reopened and compared. Screenshots of the editor go to the build folder.
 #include <QLineEdit>
-#include <QStandardPaths>
-#include <QTemporaryDir>
-#include <QtTest>
 
+#include "app_harness.h"
 #include "log_dock.h"
-#include "main_window.h"
 #include "measurements_dock.h"
 #include "mesh_preview.h"
 #include "seams_dock.h"
@@ -19,12 +16,13 @@
 
 using namespace seamster;
 using namespace seamster::app;
+using namespace seamster::app::testing;
 
 namespace {
 
 void saveScreenshot(QWidget& w, const QString& name) {
   QCoreApplication::processEvents();
-  const QString path = QStringLiteral(SEAMSTER_SCREENSHOTS "/") + name;
+  const QString path = screenshotPath(name);
   QVERIFY2(w.grab().save(path), qPrintable("cannot write " + path));
 }
 
@@ -34,32 +32,20 @@ class EditorTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("Seamster");
-    QCoreApplication::setApplicationName("seamster-test");
-  }
+  void initTestCase() { useTestSettings(); }
 
   void init() {
-    dir_ = std::make_unique<QTemporaryDir>();
-    recovery_ = std::make_unique<RecoveryStore>(dir_->filePath("recovery"));
-    session_ = std::make_unique<DocumentSession>(*recovery_);
-    window_ = std::make_unique<MainWindow>(*session_);
-    window_->resize(1400, 860);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    app_ = std::make_unique<AppWindow>(QSize(1400, 860));
+    window_ = &app_->window();
+    session_ = &app_->session();
+    QVERIFY(app_->exposed());
     // Shortcuts reach only the active window.
     window_->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(QTest::qWaitForWindowActive(window_));
     window_->view().setFocus();
   }
 
-  void cleanup() {
-    window_.reset();
-    session_.reset();
-    recovery_.reset();
-    dir_.reset();
-  }
+  void cleanup() { app_.reset(); }
 
   void drawBendSewUndoRedoSaveReopen() {
     PatternView& view = window_->view();
@@ -150,7 +136,7 @@ class EditorTest : public QObject {
     QVERIFY(window_->isWindowModified());
 
     // Save, reopen, compare.
-    const QString path = dir_->filePath("drawn.json");
+    const QString path = app_->filePath("drawn.json");
     QVERIFY(session_->saveAs(path).isEmpty());
     QVERIFY(!window_->isWindowModified());
     QVERIFY(window_->windowTitle().startsWith("drawn.json"));
@@ -294,7 +280,7 @@ class EditorTest : public QObject {
   void openingAnInvalidFileKeepsTheDocument() {
     QVERIFY(window_->openFile(MainWindow::defaultExamplePath()));
     const PatternDocument before = session_->document();
-    const QString bad = dir_->filePath("bad.json");
+    const QString bad = app_->filePath("bad.json");
     QFile f(bad);
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("{\"format\": \"seamster-pattern\", \"version\": 1, \"panels\": [{\"name\": 3}]}");
@@ -305,10 +291,9 @@ class EditorTest : public QObject {
   }
 
  private:
-  std::unique_ptr<QTemporaryDir> dir_;
-  std::unique_ptr<RecoveryStore> recovery_;
-  std::unique_ptr<DocumentSession> session_;
-  std::unique_ptr<MainWindow> window_;
+  std::unique_ptr<AppWindow> app_;
+  MainWindow* window_ = nullptr;
+  DocumentSession* session_ = nullptr;
 };
 
 QTEST_MAIN(EditorTest)

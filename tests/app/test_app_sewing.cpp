@@ -46,6 +46,8 @@ class SewingTest : public QObject {
     SewingController& c = dock.controller();
     GarmentView3D& view = window_->view3d();
     QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Ready, kRunTimeoutMs);
+    // Before and after from the same three-quarter view, closer in on the skirt.
+    turnAndZoom(view, -55, 3);
     QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_before.png")));
     // Watched as a user watches it: the 3D view and the plots in front while the garment forms.
     window_->plotsDock().show();
@@ -60,15 +62,18 @@ class SewingTest : public QObject {
     const sim::FramePtr last = c.latestFrame();
     QCOMPARE(QString(sim::toString(last->status)), QString("settled"));
     QVERIFY(last->measures.seamGapMax <= 1e-3);
-    qInfo("settled after %d frames; %d shown live; %d timer ticks, worst extra wait %lld ms (a bare sleeping "
-          "thread: %lld ms)", last->frame, framesShown, probe.ticks(), worst, machineWorst);
+    qInfo("settled after %d frames; %d shown live; GUI timer: %d ticks, %d over 25 ms late, worst %lld ms late; "
+          "a bare sleeping thread: %d wakes, %d over 25 ms late, worst %lld ms late",
+          last->frame, framesShown, probe.ticks(), probe.lateTicks(), worst, machine.wakes(), machine.lateWakes(),
+          machineWorst);
     QVERIFY(framesShown >= 10);
     QVERIFY(probe.ticks() >= 100);
     // The GUI must never be held up: no solver, OpenGL or chart work on the GUI thread may stall its
-    // timer by 50 ms. When the machine itself woke a sleeping thread 50 ms late in the same span (other
-    // processes on a shared, loaded machine), the bound cannot be checked; the GUI may then add no
-    // more than 50 ms to what the machine imposed.
-    if (machineWorst < 50)
+    // timer by 50 ms. That bound is asserted when the machine was quiet: a bare sleeping thread never
+    // woke more than 25 ms late in the same span. On a shared, loaded machine (other processes on two
+    // cores) that thread alone can be 50-150 ms late, no program can keep the bound, and the test then
+    // checks that the GUI added less than 50 ms to the machine's own worst (docs/app.md).
+    if (machineWorst <= 25)
       QVERIFY2(worst < 50, qPrintable(QString("GUI timer late by %1 ms").arg(worst)));
     else
       QVERIFY2(worst < machineWorst + 50,
@@ -76,15 +81,16 @@ class SewingTest : public QObject {
     QTRY_COMPARE(view.frame(), last);  // the last notification reached the GUI
     QCOMPARE(dock.progress().value(), last->frame);
     QVERIFY(dock.statusLabel().text().contains("settled"));
+    QVERIFY(window_->grab().save(screenshotPath("sewing_window.png")));
+    window_->plotsDock().hide();  // the view at the size it had before the run
+    QTRY_VERIFY(!window_->plotsDock().isVisible());
+    QCoreApplication::processEvents();
     QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_after.png")));
     window_->strainMapAction()->trigger();
     QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_strain.png")));
     view.setView(ViewDirection::Back);
+    turnAndZoom(view, 0, 3);
     QVERIFY(view.grabFramebuffer().save(screenshotPath("sewing_skirt_strain_back.png")));
-    view.setView(ViewDirection::Front);
-    view.grabFramebuffer();
-    QCoreApplication::processEvents();
-    QVERIFY(window_->grab().save(screenshotPath("sewing_window.png")));
     window_->strainMapAction()->trigger();
     // The plots hold every frame from the start, and the seam gap they show closed.
     QTRY_COMPARE(window_->plotsDock().pointCount(), last->frame + 1);
