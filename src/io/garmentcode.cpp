@@ -315,7 +315,10 @@ struct Importer {
         auto a = side(sj[0], at + "/0", maps, true);
         auto b = side(sj[1], at + "/1", maps, sameDirection);
         if (!a || !b) continue;
-        doc.seams.push_back({"stitch " + std::to_string(i), SeamKind::Sewing, *a, *b});
+        // Named after the source's stitch and edges, so a report's open seam can be found in the file.
+        const std::string name = "stitch " + std::to_string(i) + ": " + a->panel + " edge " +
+                                 sj[0]["edge"].dump() + " to " + b->panel + " edge " + sj[1]["edge"].dump();
+        doc.seams.push_back({name, SeamKind::Sewing, *a, *b});
       }
     return doc;
   }

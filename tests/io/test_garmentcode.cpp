@@ -171,6 +171,7 @@ TEST(GarmentCode, StitchSensesFollowTheFormat) {
   EXPECT_EQ(s.b.direction, SeamDirection::Reverse);
   EXPECT_EQ(s.a.from, 1.0);
   EXPECT_EQ(s.b.from, 3.0);
+  EXPECT_EQ(s.name, "stitch 0: a edge 1 to b edge 3");  // findable in the source file from a run report
   const PatternLoad rw = importGarmentCode(pattern(R"(, "right_wrong")"));
   ASSERT_TRUE(rw.document.has_value());
   EXPECT_EQ(rw.document->seams[0].b.direction, SeamDirection::Forward);
