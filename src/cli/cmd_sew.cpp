@@ -31,8 +31,9 @@ namespace fs = std::filesystem;
 const std::vector<OptionSpec> kSewOptions = {
     {"body", true, "body mesh to sew onto (OBJ, glTF, FBX, PLY, STL); default: the document's scene body"},
     {"no-body", false, "sew without a body (the document's obstacles still apply)"},
-    {"arrange", false, "place every panel on cylinders around the body's torso, arms and legs (automatic when "
-                       "no panel has a placement)"},
+    {"arrange", false,
+     "place every panel on cylinders around the body's torso, arms and legs (automatic when "
+     "no panel has a placement)"},
     {"out", true, "write the sewn garment (.glb, .gltf or .obj)"},
     {"report", true, "write the JSON run report"},
     {"series", true, "write the per-frame measures as CSV"},
@@ -135,8 +136,10 @@ int runSew(const CommandArgs& argv) {
       const auto cylinders = landmarks ? sim::arrangementCylinders(body.body->mesh, *landmarks, arrange) : std::nullopt;
       if (cylinders) sim::arrangePanels(setup, doc, *cylinders, {}, &arrange);
       for (const Diagnostic& d : arrange.items()) {  // errors are about the body; warnings join the report's
-        if (d.severity == Severity::Warning) warnings.push_back(d.location + ": " + d.message);
-        else std::cerr << formatDiagnostic(d, bodyPath->string()) << "\n";
+        if (d.severity == Severity::Warning)
+          warnings.push_back(d.location + ": " + d.message);
+        else
+          std::cerr << formatDiagnostic(d, bodyPath->string()) << "\n";
       }
       if (!cylinders) return kExitInvalidInput;
       warnings.push_back(std::string("panels placed on arrangement cylinders around the body (") +

@@ -25,7 +25,7 @@ constexpr double kOnAxis = 0.01;
 // The loop of `loops` around `point` (in the plane of the loops, seen along `normal`), else the one whose
 // centroid is nearest; nullopt when there is none within `reach`.
 std::optional<SectionLoop> loopAround(const std::vector<SectionLoop>& loops, const Vec3& point, const Vec3& normal,
-                              double reach) {
+                                      double reach) {
   const Vec3 helper = std::abs(normal.y()) < 0.9 ? Vec3::UnitY() : Vec3::UnitX();
   const Vec3 e1 = normal.cross(helper).normalized(), e2 = normal.cross(e1);
   const auto flat = [&](const Vec3& p) { return Vec2((p - point).dot(e1), (p - point).dot(e2)); };
@@ -93,17 +93,21 @@ bool anyOf(const std::vector<std::string>& have, std::initializer_list<const cha
   });
 }
 
-// The direction a placed panel faces from `c`'s axis: its centroid's, or its normal's when it sits on the axis.
-double placedAzimuth(const SimSetup& setup, int panel, const Panel& p, const ArrangementCylinder& c) {
-  Vec3 centroid = Vec3::Zero();
+// Mean start position of a panel's vertices (the origin for a panel without any).
+Vec3 placedCentroid(const SimSetup& setup, int panel) {
+  Vec3 sum = Vec3::Zero();
   int n = 0;
   for (int v = 0; v < setup.vertexCount(); ++v)
     if (setup.panelOf[v] == panel) {
-      centroid += setup.positions[v];
+      sum += setup.positions[v];
       ++n;
     }
-  if (n > 0) centroid /= n;
-  Vec3 off = centroid - c.origin;
+  return n > 0 ? Vec3(sum / n) : sum;
+}
+
+// The direction a placed panel faces from `c`'s axis: its centroid's, or its normal's when it sits on the axis.
+double placedAzimuth(const SimSetup& setup, int panel, const Panel& p, const ArrangementCylinder& c) {
+  Vec3 off = placedCentroid(setup, panel) - c.origin;
   off -= off.dot(c.axis) * c.axis;
   if (off.norm() > kOnAxis) return c.azimuthOf(off);
   return c.azimuthOf(rotationMatrix(p.placement) * Vec3::UnitZ());
@@ -157,8 +161,8 @@ std::optional<ArrangementCylinders> arrangementCylinders(const TriMesh& body, co
     if (!upper) return false;
     const Vec3 middle = loopCentroid(*upper);
     ArrangementCylinder& c = out.parts[static_cast<int>(part)];
-    c = cylinderAlong(middle, wrist);
-    c = cylinderAlong(middle + (shoulder - middle).dot(c.axis) * c.axis, wrist);
+    const Vec3 axis = (wrist - middle).normalized();
+    c = cylinderAlong(middle + (shoulder - middle).dot(axis) * axis, wrist);
     c.radius = limbRadius(body, c, (wrist - c.origin).norm(), 0.2, 1.0);
     return c.radius > 0.0;
   };
@@ -213,27 +217,22 @@ std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSet
     PanelSlot& s = slots[p];
     s.reason = "name";
     const bool isArm = anyOf(name, {"sleeve", "arm", "cuff"}) || kind == "arm";
-    const bool isLeg = !isArm && anyOf(name, {"pant", "pants", "trouser", "trousers", "leg"}) && !anyOf(name, {"skirt"});
+    const bool isLeg =
+        !isArm && anyOf(name, {"pant", "pants", "trouser", "trousers", "leg"}) && !anyOf(name, {"skirt"});
     if (isArm || isLeg) {
       // Which limb: the name, else the side of the body the document places it on, else alternately.
       bool onLeft = left;
       if (!left && !right) {
         if (placed) {
-          Vec3 centroid = Vec3::Zero();
-          int n = 0;
-          for (int v = 0; v < setup.vertexCount(); ++v)
-            if (setup.panelOf[v] == p) {
-              centroid += setup.positions[v];
-              ++n;
-            }
-          onLeft = n == 0 || centroid.x() / n >= cylinders[BodyPart::Torso].origin.x();
+          onLeft = placedCentroid(setup, p).x() >= cylinders[BodyPart::Torso].origin.x();
           s.reason = "placement";
         } else {
           onLeft = unsidedLimbs++ % 2 == 0;
           s.reason = "document order";
         }
       }
-      s.part = isArm ? (onLeft ? BodyPart::LeftArm : BodyPart::RightArm) : (onLeft ? BodyPart::LeftLeg : BodyPart::RightLeg);
+      s.part =
+          isArm ? (onLeft ? BodyPart::LeftArm : BodyPart::RightArm) : (onLeft ? BodyPart::LeftLeg : BodyPart::RightLeg);
       s.hang = isArm ? PanelHang::FromShoulder : PanelHang::FromWaist;
       const ArrangementCylinder& c = cylinders[s.part];
       // Sleeve halves face front and back; a one-piece sleeve is centred on top of the arm (its seam under it).
@@ -242,9 +241,12 @@ std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSet
       continue;
     }
     s.part = BodyPart::Torso;
-    if (anyOf(name, {"wb", "waistband", "belt"})) s.hang = PanelHang::AboveWaist;
-    else if (lowerGarment || kind == "leg" || anyOf(name, {"skirt", "shorts"})) s.hang = PanelHang::FromWaist;
-    else s.hang = PanelHang::FromNeck;
+    if (anyOf(name, {"wb", "waistband", "belt"}))
+      s.hang = PanelHang::AboveWaist;
+    else if (lowerGarment || kind == "leg" || anyOf(name, {"skirt", "shorts"}))
+      s.hang = PanelHang::FromWaist;
+    else
+      s.hang = PanelHang::FromNeck;
     if (front || back) {
       s.azimuth = front ? 0.0 : kPi;
       // Halves meet at the centre line: the left half runs from it towards the body's left (+x).
@@ -317,7 +319,8 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
     if (!(wrapped[g] > circumference)) continue;
     std::vector<std::pair<double, int>> round;  // (azimuth in [0, 2π), panel)
     for (int p = 0; p < np; ++p)
-      if (group(p) == g && !frames[p].empty()) round.emplace_back(std::remainder(slots[p].azimuth - kPi, 2.0 * kPi) + kPi, p);
+      if (group(p) == g && !frames[p].empty())
+        round.emplace_back(std::remainder(slots[p].azimuth - kPi, 2.0 * kPi) + kPi, p);
     std::sort(round.begin(), round.end());
     for (size_t k = 0; k < round.size(); ++k) layer[round[k].second] = (k % 2) * options.layerGap;
     if (diagnostics)

@@ -45,14 +45,14 @@ class SelfCollision {
   int panelCount_ = 0;
   double thickness_ = 0.0;
   double cell_ = 0.0;
-  std::vector<std::pair<std::int64_t, int>> entries_;  ///< (cell, triangle), sorted
-  std::vector<std::vector<int>> contacts_;  ///< #V triangles each vertex is too close to
-  std::vector<std::vector<int>> partners_;  ///< #V the vertices each vertex is sewn to
-  std::vector<std::array<int, 2>> edges_;    ///< every mesh edge once (the structural springs)
-  std::vector<double> inverseMass_;          ///< #V, 0 for pinned vertices
+  std::vector<std::pair<std::int64_t, int>> entries_;      ///< (cell, triangle), sorted
+  std::vector<std::vector<int>> contacts_;                 ///< #V triangles each vertex is too close to
+  std::vector<std::vector<int>> partners_;                 ///< #V the vertices each vertex is sewn to
+  std::vector<std::array<int, 2>> edges_;                  ///< every mesh edge once (the structural springs)
+  std::vector<double> inverseMass_;                        ///< #V, 0 for pinned vertices
   std::vector<std::pair<std::int64_t, int>> edgeEntries_;  ///< (cell, edge), sorted
-  std::vector<Vec3> edgeLo_, edgeHi_;        ///< this pass's bounding box of every edge
-  std::vector<std::vector<int>> edgeContacts_;  ///< per edge, the later edges closer than the thickness
+  std::vector<Vec3> edgeLo_, edgeHi_;                      ///< this pass's bounding box of every edge
+  std::vector<std::vector<int>> edgeContacts_;             ///< per edge, the later edges closer than the thickness
 };
 
 }  // namespace seamster::sim

@@ -40,7 +40,7 @@ struct ArrangementCylinder {
 
 struct ArrangementCylinders {
   std::array<ArrangementCylinder, 5> parts;  ///< indexed by BodyPart
-  double waistDown = 0.0;  ///< distance down the torso axis from its origin to the waist line, m
+  double waistDown = 0.0;                    ///< distance down the torso axis from its origin to the waist line, m
 
   const ArrangementCylinder& operator[](BodyPart p) const { return parts[static_cast<int>(p)]; }
 };
@@ -77,8 +77,9 @@ struct ArrangeOptions {
 /// Bends every panel of `setup` onto its cylinder at radius + offset (positions only; the flat rest shape
 /// is untouched) and recomputes the panel pairs that can touch. Panels hung side by side that are wider
 /// together than the circumference overlap: every second one goes one layer gap further out, with a
-/// warning; so does a panel wider than the circumference by itself (it overlaps itself). Penetration of the body is left to the solver,
-/// which pushes any vertex inside a collider out before the first step, with a warning.
+/// warning; a panel wider than the circumference by itself overlaps itself, also with a warning.
+/// Penetration of the body is left to the solver, which pushes any vertex inside a collider out before the
+/// first step, with a warning.
 void arrangePanels(SimSetup& setup, const PatternDocument& doc, const ArrangementCylinders& cylinders,
                    const ArrangeOptions& options = {}, Diagnostics* diagnostics = nullptr);
 
