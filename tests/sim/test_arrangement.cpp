@@ -2,7 +2,8 @@
 // mannequin (a circle around a section is at least its tape girth long), every placed vertex lies at the
 // cylinder radius plus the offset from its axis, front panels in front of the body and back panels behind
 // it, nothing inside the body; names put sleeves on the arms and halves beside the centre line; and a
-// two-panel skirt with no placement at all, arranged and sewn, closes every seam and settles.
+// two-panel skirt with no placement at all, arranged and sewn, closes every seam and settles; panels too wide
+// to sit side by side go one layer apart.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,6 +179,29 @@ TEST(Arrangement, NamesPutSleevesOnTheArmsAndHalvesBesideTheCentreLine) {
   }
   EXPECT_NEAR(wbLow, m->measured.landmarks.waistHeight, 1e-9);
   EXPECT_NEAR(skirtHigh, m->measured.landmarks.waistHeight, 1e-9);
+}
+
+TEST(Arrangement, OverlappingPanelsGoOneLayerApart) {
+  const Mannequin* m = mannequin();
+  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  // Two 800 mm wide panels on a torso cylinder about 1300 mm round: they overlap at the sides.
+  PatternDocument doc;
+  doc.metadata.title = "wide skirt";
+  doc.fabrics.push_back(defaultFabric());
+  doc.panels = {rectangle("front", 800.0, 300.0), rectangle("back", 800.0, 300.0)};
+  MeshOptions meshOptions;
+  meshOptions.edgeLength_mm = 40.0;
+  SimSetup s = makeGarmentSetup(doc, meshPattern(doc, meshOptions));
+  ASSERT_GT(s.vertexCount(), 0);
+  const ArrangeOptions options;
+  Diagnostics diag;
+  arrangePanels(s, doc, m->cylinders, options, &diag);
+  ASSERT_EQ(diag.items().size(), 1U);
+  EXPECT_EQ(diag.items()[0].severity, Severity::Warning);
+  const ArrangementCylinder& torso = m->cylinders[BodyPart::Torso];
+  const double r = torso.radius + options.offset;
+  for (int v = 0; v < s.vertexCount(); ++v)
+    EXPECT_NEAR(torso.distanceFromAxis(s.positions[v]), s.panelOf[v] == 0 ? r : r + options.layerGap, 1e-9);
 }
 
 TEST(Arrangement, PlacedPanelsKeepTheirDirection) {
