@@ -135,15 +135,18 @@ int runSew(const CommandArgs& argv) {
       const auto landmarks = findLandmarks(body.body->mesh, arrange);
       const auto cylinders = landmarks ? sim::arrangementCylinders(body.body->mesh, *landmarks, arrange) : std::nullopt;
       if (cylinders) sim::arrangePanels(setup, doc, *cylinders, {}, &arrange);
-      for (const Diagnostic& d : arrange.items()) {  // errors are about the body; warnings join the report's
-        if (d.severity == Severity::Warning)
-          warnings.push_back(d.location + ": " + d.message);
+      // Errors are about the body: fatal when --arrange asked for it, a warning when it was only the default.
+      for (const Diagnostic& d : arrange.items()) {
+        if (d.severity == Severity::Warning || !args.flag("arrange"))
+          warnings.push_back((d.location.empty() ? bodyPath->string() : d.location) + ": " + d.message);
         else
           std::cerr << formatDiagnostic(d, bodyPath->string()) << "\n";
       }
-      if (!cylinders) return kExitInvalidInput;
-      warnings.push_back(std::string("panels placed on arrangement cylinders around the body (") +
-                         (args.flag("arrange") ? "--arrange" : "the document gives no placement") + ")");
+      if (!cylinders && args.flag("arrange")) return kExitInvalidInput;
+      warnings.push_back(cylinders ? std::string("panels placed on arrangement cylinders around the body (") +
+                                         (args.flag("arrange") ? "--arrange" : "the document gives no placement") + ")"
+                                   : std::string("the document gives no placement and the body has no arrangement "
+                                                 "cylinders; panels left where the document puts them"));
     }
   } else if (args.flag("arrange")) {
     throw UsageError("--arrange places panels around a body; it cannot be used without one");
