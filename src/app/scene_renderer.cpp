@@ -271,8 +271,9 @@ SceneRenderer::SceneRenderer(std::function<void()> rendered)
     : rendered_(std::move(rendered)), surface_(std::make_unique<QOffscreenSurface>()) {
   surface_->setFormat(coreFormat());
   surface_->create();
-  thread_.reset(QThread::create([this] { renderLoop(); }));
-  thread_->start();
+  // A std::thread rather than a QThread: its join is one ThreadSanitizer sees (QThread::wait sits on
+  // Qt's futex-based wait condition, invisible to it in an uninstrumented Qt).
+  thread_ = std::thread([this] { renderLoop(); });
 }
 
 SceneRenderer::~SceneRenderer() {
@@ -281,7 +282,7 @@ SceneRenderer::~SceneRenderer() {
     quit_ = true;
   }
   wake_.notify_all();
-  thread_->wait();
+  thread_.join();
 }
 
 void SceneRenderer::request(SceneRequest r) {

@@ -10,7 +10,6 @@
 #include <QImage>
 #include <QMatrix4x4>
 #include <QOffscreenSurface>
-#include <QThread>
 #include <QVector3D>
 #include <atomic>
 #include <condition_variable>
@@ -18,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "seamster/mesh/tri_mesh.h"
@@ -79,7 +79,7 @@ class SceneRenderer {
   bool quit_ = false;
   std::optional<RenderedScene> latest_;
   std::atomic<bool> glReady_{false};
-  std::unique_ptr<QThread> thread_;  // last: started once everything else exists
+  std::thread thread_;  // last: started once everything else exists
 };
 
 }  // namespace seamster::app

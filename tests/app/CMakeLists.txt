@@ -17,7 +17,12 @@ function(seamster_app_test name)
   else()
     add_test(NAME ${name} COMMAND ${name})
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS app ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 180)
+  set(environment "QT_QPA_PLATFORM=xcb")
+  if(SEAMSTER_SANITIZE_THREAD)
+    # Qt, GLib, xcb and Mesa are not instrumented: see tsan.supp for what that makes TSan see.
+    list(APPEND environment "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS app ENVIRONMENT "${environment}" TIMEOUT 180)
 endfunction()
 
 seamster_app_test(test_app_session)
