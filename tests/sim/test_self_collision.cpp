@@ -10,6 +10,7 @@
 
 #include "seamster/sim/fabric_presets.h"
 #include "seamster/sim/solver.h"
+#include "sim_test_scenes.h"
 
 namespace seamster::sim {
 namespace {
@@ -109,6 +110,36 @@ TEST(EdgeEdgeProximity, EdgesWhoseEndsAreSewnTogetherAreNotPushedApart) {
   s.seams.push_back({"a0-b0", SeamKind::Sewing, {0}, {3}});
   const FramePtr f = Solver(s).run();
   for (int v = 0; v < 6; ++v) EXPECT_LT((f->positions[v] - s.positions[v]).norm(), 1e-15) << v;
+}
+
+TEST(EdgeEdgeProximity, TwoLayersOneMillimetreApartGiveTheSameBitsOnAnyThreadCount) {
+  // Two 14 × 14 grids (over 600 edges each: several chunks of the worker pool), 1 mm apart and turned 45°
+  // against each other so their edges cross at interior points: both proximity tests fire every frame.
+  SimSetup s = testing::gridSetup(14, 14, 0.02, 0.0);
+  const SimSetup top = testing::gridSetup(14, 14, 0.02, 0.0);
+  const int offset = s.vertexCount();
+  const Eigen::AngleAxisd turn(0.25 * M_PI, Vec3::UnitY());
+  for (int v = 0; v < top.vertexCount(); ++v) {
+    s.flat.push_back(top.flat[v]);
+    s.positions.push_back(turn * top.positions[v] + Vec3(0.05, 1e-3, -0.1));
+    s.panelOf.push_back(1);
+  }
+  for (const Triangle& t : top.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  s.panelFabrics.push_back(defaultFabric());
+  s.panelGrain.emplace_back(0.0, 1.0);
+  s.gravity = Vec3::Zero();
+  s.stop.maxFrames = 3;
+  std::vector<std::vector<Vec3>> results;
+  for (int threads : {1, 2, 3}) {
+    s.threads = threads;
+    results.push_back(Solver(s).run()->positions);
+  }
+  EXPECT_TRUE(results[0] == results[1]);
+  EXPECT_TRUE(results[0] == results[2]);
+  // The layers were pushed to the thickness where they overlap.
+  double moved = 0.0;
+  for (int v = 0; v < s.vertexCount(); ++v) moved = std::max(moved, (results[0][v] - s.positions[v]).norm());
+  EXPECT_GT(moved, 0.4e-3);
 }
 
 }  // namespace
