@@ -1,7 +1,7 @@
 // Cloth–cloth edge–edge proximity with known answers: two triangles whose edges cross a millimetre apart
 // (every vertex far from the other triangle, so only the edge test can see them) are pushed apart to the
 // cloth thickness with their centre of mass kept; edges farther apart than the thickness, or edges whose
-// ends are to be sewn together, do not move.
+// ends are to be sewn together, do not move; and two crossing layers give the same bits on any thread count.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
