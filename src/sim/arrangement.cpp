@@ -295,6 +295,18 @@ PanelFrame panelFrame(const SimSetup& setup, const Panel& panel, int p, const Ar
   return f;
 }
 
+// Where a panel point goes in the unrolled cone (the plane the cone rolls out to) whose apex lies ρ_top = r/sine
+// above the panel's reference point on its top edge: slant distance ρ and unrolled angle φ. On the cone the
+// point lands at azimuth θ₀ + φ/sine, radius ρ·sine: an exact isometry, so rest lengths survive the bending.
+struct Unrolled {
+  double rho, phi;
+};
+Unrolled unrolled(const PanelFrame& f, double reference, const Vec2& flat, double r, double sine) {
+  const double apexAcross = reference, apexUp = f.top + r / sine;
+  const double dx = flat.dot(f.across) - apexAcross, dy = apexUp - flat.dot(f.up);
+  return {std::hypot(dx, dy), std::atan2(dx, dy)};
+}
+
 }  // namespace
 
 void arrangePanels(SimSetup& setup, const PatternDocument& doc, const ArrangementCylinders& cylinders,
@@ -309,27 +321,70 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
     frames.push_back(panelFrame(setup, doc.panels[p], p, cylinders[slots[p].part]));
     if (!frames.back().empty()) wrapped[group(p)] += frames.back().hi - frames.back().lo;
   }
-  // Panels wider together than the circumference overlap where they meet (a flared hem). Coincident layers
-  // would have to pass through each other to close their seams, so every second panel round the cylinder is
-  // bent on one layer gap further out: an inner edge then reaches its partner under the outer layer.
-  std::vector<double> layer(static_cast<size_t>(np), 0.0);
+  const auto referenceOf = [&](int p) {
+    const PanelFrame& f = frames[p];
+    return slots[p].halfTowards > 0 ? f.lo : slots[p].halfTowards < 0 ? f.hi : 0.5 * (f.lo + f.hi);
+  };
+  // Panels wider together than the circumference overlap where they meet (a flared hem). Skirt-like panels
+  // hung from the waist go onto the steepest cone (thesis §3.5: cylinders or cones) on which they sit side by
+  // side: a flared panel unrolls onto a cone without stretch. Other groups, or panels too wide even for a flat
+  // disc, keep the cylinder with every second panel one layer gap further out, so coincident layers need not
+  // pass through each other to close their seams.
+  std::vector<double> layer(static_cast<size_t>(np), 0.0), coneSine(static_cast<size_t>(np), 0.0);
   for (int g = 0; g < 20; ++g) {
     const BodyPart part = static_cast<BodyPart>(g / 4);
-    const double circumference = 2.0 * kPi * (cylinders[part].radius + options.offset);
+    const double r = cylinders[part].radius + options.offset, circumference = 2.0 * kPi * r;
     if (!(wrapped[g] > circumference)) continue;
     std::vector<std::pair<double, int>> round;  // (azimuth in [0, 2π), panel)
     for (int p = 0; p < np; ++p)
       if (group(p) == g && !frames[p].empty())
         round.emplace_back(std::remainder(slots[p].azimuth - kPi, 2.0 * kPi) + kPi, p);
     std::sort(round.begin(), round.end());
-    for (size_t k = 0; k < round.size(); ++k) layer[round[k].second] = (k % 2) * options.layerGap;
+    // On a cone of this sine, does each panel end before the next one round begins?
+    const auto fits = [&](double sine) {
+      std::vector<std::pair<double, double>> spans;
+      for (const auto& [azimuth, p] : round) {
+        double lo = 1e300, hi = -1e300;
+        for (int v = 0; v < setup.vertexCount(); ++v)
+          if (setup.panelOf[v] == p) {
+            const double phi = unrolled(frames[p], referenceOf(p), setup.flat[v], r, sine).phi;
+            lo = std::min(lo, phi);
+            hi = std::max(hi, phi);
+          }
+        spans.emplace_back(azimuth + lo / sine, azimuth + hi / sine);
+      }
+      for (size_t k = 0; k < spans.size(); ++k) {
+        const auto& next = spans[(k + 1) % spans.size()];
+        const double wrap = k + 1 == spans.size() ? 2.0 * kPi : 0.0;
+        if (spans[k].second > next.first + wrap || spans[k].second - spans[k].first > 2.0 * kPi) return false;
+      }
+      return true;
+    };
+    const bool cone = part == BodyPart::Torso && static_cast<PanelHang>(g % 4) == PanelHang::FromWaist && fits(1.0);
+    double sine = 1.0;
+    if (cone) {
+      double lo = 0.0;  // the steepest fitting cone, by bisection: fits(lo) fails, fits(sine) holds
+      for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (lo + sine);
+        if (fits(mid))
+          sine = mid;
+        else
+          lo = mid;
+      }
+      for (const auto& entry : round) coneSine[entry.second] = sine;
+    } else {
+      for (size_t k = 0; k < round.size(); ++k) layer[round[k].second] = (k % 2) * options.layerGap;
+    }
     if (diagnostics)
-      diagnostics->warning("/panels", "panels hung side by side around the " + std::string(toString(part)) +
-                                          " are together " + std::to_string(static_cast<int>(1e3 * wrapped[g])) +
-                                          " mm wide, more than the " +
-                                          std::to_string(static_cast<int>(1e3 * circumference)) +
-                                          " mm round cylinder: they overlap where they meet (every second one is "
-                                          "placed one layer further out)");
+      diagnostics->warning(
+          "/panels",
+          "panels hung side by side around the " + std::string(toString(part)) + " are together " +
+              std::to_string(static_cast<int>(1e3 * wrapped[g])) + " mm wide, more than the " +
+              std::to_string(static_cast<int>(1e3 * circumference)) + " mm round cylinder: " +
+              (cone ? "they are bent onto a cone opening " +
+                          std::to_string(static_cast<int>(std::asin(sine) * 180.0 / kPi + 0.5)) + "° from the axis"
+                    : std::string("they overlap where they meet (every second one is placed one layer "
+                                  "further out)")));
   }
   for (int p = 0; p < np; ++p) {
     const PanelSlot& slot = slots[p];
@@ -348,9 +403,15 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
       case PanelHang::FromWaist: topDown = slot.part == BodyPart::Torso ? cylinders.waistDown : 0.0; break;
       case PanelHang::AboveWaist: topDown = cylinders.waistDown - (f.top - f.bottom); break;
     }
-    const double reference = slot.halfTowards > 0 ? f.lo : slot.halfTowards < 0 ? f.hi : 0.5 * (f.lo + f.hi);
+    const double reference = referenceOf(p), sine = coneSine[p];
+    const double cosine = std::sqrt(std::max(0.0, 1.0 - sine * sine));
     for (int v = 0; v < setup.vertexCount(); ++v)
-      if (setup.panelOf[v] == p) {
+      if (setup.panelOf[v] != p) {
+        continue;
+      } else if (sine > 0.0) {  // on the cone: apex r/sine up the slant from the top edge's reference point
+        const Unrolled u = unrolled(f, reference, setup.flat[v], r, sine);
+        setup.positions[v] = c.at(slot.azimuth + u.phi / sine, topDown + (u.rho - r / sine) * cosine, u.rho * sine);
+      } else {
         const double theta = slot.azimuth + (setup.flat[v].dot(f.across) - reference) / r;
         setup.positions[v] = c.at(theta, topDown + f.top - setup.flat[v].dot(f.up), r);
       }

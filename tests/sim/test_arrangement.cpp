@@ -2,8 +2,8 @@
 // mannequin (a circle around a section is at least its tape girth long), every placed vertex lies at the
 // cylinder radius plus the offset from its axis, front panels in front of the body and back panels behind
 // it, nothing inside the body; names put sleeves on the arms and halves beside the centre line; and a
-// two-panel skirt with no placement at all, arranged and sewn, closes every seam and settles; panels too wide
-// to sit side by side go one layer apart.
+// two-panel skirt with no placement at all, arranged and sewn, closes every seam and settles; skirt panels too
+// wide for the cylinder go onto a cone without stretch, other panels too wide to sit side by side one layer apart.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -181,23 +181,60 @@ TEST(Arrangement, NamesPutSleevesOnTheArmsAndHalvesBesideTheCentreLine) {
   EXPECT_NEAR(skirtHigh, m->measured.landmarks.waistHeight, 1e-9);
 }
 
-TEST(Arrangement, OverlappingPanelsGoOneLayerApart) {
-  const Mannequin* m = mannequin();
-  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
-  // Two 800 mm wide panels on a torso cylinder about 1300 mm round: they overlap at the sides.
-  PatternDocument doc;
-  doc.metadata.title = "wide skirt";
+// Two 800 mm wide panels, too wide together for the torso cylinder (about 1300 mm round), hung as `title` says.
+SimSetup twoWidePanels(const Mannequin& m, const std::string& title, Diagnostics& diag, PatternDocument& doc) {
+  doc.metadata.title = title;
   doc.fabrics.push_back(defaultFabric());
   doc.panels = {rectangle("front", 800.0, 300.0), rectangle("back", 800.0, 300.0)};
   MeshOptions meshOptions;
   meshOptions.edgeLength_mm = 40.0;
   SimSetup s = makeGarmentSetup(doc, meshPattern(doc, meshOptions));
-  ASSERT_GT(s.vertexCount(), 0);
-  const ArrangeOptions options;
+  arrangePanels(s, doc, m.cylinders, ArrangeOptions{}, &diag);
+  return s;
+}
+
+TEST(Arrangement, WideSkirtPanelsGoOntoAConeWithoutStretchOrOverlap) {
+  const Mannequin* m = mannequin();
+  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
   Diagnostics diag;
-  arrangePanels(s, doc, m->cylinders, options, &diag);
+  PatternDocument doc;
+  const SimSetup s = twoWidePanels(*m, "wide skirt", diag, doc);
+  ASSERT_GT(s.vertexCount(), 0);
+  ASSERT_EQ(diag.items().size(), 1U);
+  EXPECT_NE(diag.items()[0].message.find("cone"), std::string::npos) << diag.items()[0].message;
+  // A cone is developable: every edge keeps its flat length, up to the chord of its curve (edges 40 mm on a
+  // radius over 200 mm: under 0.2 %).
+  for (const Triangle& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double flat = (s.flat[a] - s.flat[b]).norm(), placed = (s.positions[a] - s.positions[b]).norm();
+      EXPECT_NEAR(placed, flat, 5e-3 * flat);
+    }
+  // Side by side, not overlapping: the front stays in front of the axis, the back behind it.
+  const ArrangementCylinder& torso = m->cylinders[BodyPart::Torso];
+  for (int v = 0; v < s.vertexCount(); ++v)
+    EXPECT_GT((s.panelOf[v] == 0 ? 1.0 : -1.0) * (s.positions[v].z() - torso.origin.z()), -1e-6);
+  // Each panel's top centre sits on the waist line at the cylinder's radius plus the offset.
+  int topCentres = 0;
+  for (int v = 0; v < s.vertexCount(); ++v)
+    if (std::abs(s.flat[v].x()) < 1e-9 && std::abs(s.flat[v].y() - 0.3) < 1e-9) {
+      ++topCentres;
+      EXPECT_NEAR(torso.distanceFromAxis(s.positions[v]), torso.radius + ArrangeOptions{}.offset, 1e-9);
+      EXPECT_NEAR(s.positions[v].y(), m->measured.landmarks.waistHeight, 1e-9);
+    }
+  EXPECT_EQ(topCentres, 2);
+}
+
+TEST(Arrangement, OverlappingPanelsOffTheWaistGoOneLayerApart) {
+  const Mannequin* m = mannequin();
+  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  Diagnostics diag;
+  PatternDocument doc;
+  const SimSetup s = twoWidePanels(*m, "wide top", diag, doc);  // hung from the neck: no cone
+  ASSERT_GT(s.vertexCount(), 0);
   ASSERT_EQ(diag.items().size(), 1U);
   EXPECT_EQ(diag.items()[0].severity, Severity::Warning);
+  const ArrangeOptions options;
   const ArrangementCylinder& torso = m->cylinders[BodyPart::Torso];
   const double r = torso.radius + options.offset;
   for (int v = 0; v < s.vertexCount(); ++v)
