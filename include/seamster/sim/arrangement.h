@@ -1,8 +1,9 @@
 // Automatic pre-positioning (thesis §3.5, ALGORITHMS.md "Pre-positioning"): panels are bent onto
-// arrangement cylinders that bound the torso, each arm and each leg, a few centimetres off the skin, so
-// sewing starts from panels that already wrap the body instead of hanging flat in front of it. The
-// cylinders come from the body's landmarks and cross-sections; which panel goes where comes from its
-// name, metadata and current placement (the rule is written out in docs/solver.md).
+// arrangement cylinders that bound the torso, each arm and each leg (a flared skirt onto a cone below the
+// waist), a few centimetres off the skin, so sewing starts from panels that already wrap the body instead of
+// hanging flat in front of it. The cylinders come from the body's landmarks and cross-sections; which panel
+// goes where comes from its name, metadata and current placement (the rule is written out in
+// docs/solver.md).
 #pragma once
 
 #include <array>
@@ -76,8 +77,10 @@ struct ArrangeOptions {
 
 /// Bends every panel of `setup` onto its cylinder at radius + offset (positions only; the flat rest shape
 /// is untouched) and recomputes the panel pairs that can touch. Panels hung side by side that are wider
-/// together than the circumference overlap: every second one goes one layer gap further out, with a
-/// warning; a panel wider than the circumference by itself overlaps itself, also with a warning.
+/// together than the circumference would overlap (with a warning): skirt-like panels hung from the waist go
+/// onto the steepest cone on which they fit side by side (unrolled exactly, so without strain); others stay
+/// on the cylinder with every second one a layer gap further out. A panel wider than the circumference by
+/// itself overlaps itself, also with a warning.
 /// Penetration of the body is left to the solver, which pushes any vertex inside a collider out before the
 /// first step, with a warning.
 void arrangePanels(SimSetup& setup, const PatternDocument& doc, const ArrangementCylinders& cylinders,
