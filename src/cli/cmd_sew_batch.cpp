@@ -105,6 +105,7 @@ int runSewBatch(const CommandArgs& argv) {
       {"edge-length", true, "mesh edge length in mm, passed to sew"},
       {"max-frames", true, "frame limit, passed to sew"},
       {"method", true, "integrator, passed to sew"},
+      {"arrange", false, "place the panels on arrangement cylinders around the body, passed to sew"},
   };
   Args args(argv, specs);
   if (args.help()) {
@@ -147,6 +148,7 @@ int runSewBatch(const CommandArgs& argv) {
                                  "--series", (job.dir / "series.csv").string()};
     for (const char* pass : {"body", "edge-length", "max-frames", "method"})
       if (const auto v = args.value(pass)) sew.insert(sew.end(), {std::string("--") + pass, *v});
+    if (args.flag("arrange")) sew.push_back("--arrange");
     job.steps.push_back(sew);
     if (args.flag("preview"))
       for (const char* view : {"front", "side"}) {

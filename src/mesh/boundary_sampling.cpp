@@ -9,6 +9,8 @@ namespace seamster::mesh_detail {
 namespace {
 
 constexpr double kSamePosition = 1e-9;
+// Segment joints whose tangents turn by less than this (cos 5°) are smooth: no corner to keep.
+constexpr double kSmoothJointCos = 0.996;
 
 int segmentCount(const Panel& panel) { return static_cast<int>(panel.outline.size()); }
 
@@ -44,6 +46,15 @@ BoundaryPosition positionAtLength(const Panel& panel, BoundaryPosition from, dou
   return normalised(from, n);
 }
 
+// Whether the outline runs on without a corner through the joint at the start of segment k.
+bool smoothJoint(const Panel& panel, int k) {
+  const int n = segmentCount(panel);
+  const Vec2 in = derivative(panel.outline[static_cast<std::size_t>((k + n - 1) % n)], 1.0);
+  const Vec2 out = derivative(panel.outline[static_cast<std::size_t>(k)], 0.0);
+  const double norms = in.norm() * out.norm();
+  return norms > 0.0 && in.dot(out) > kSmoothJointCos * norms;
+}
+
 }  // namespace
 
 BoundarySamples sampleBoundary(const Panel& panel, const std::vector<FixedRange>& ranges,
@@ -54,7 +65,10 @@ BoundarySamples sampleBoundary(const Panel& panel, const std::vector<FixedRange>
   std::vector<Anchor> mustBeVertices = anchors;
   for (int k = 0; k < n; ++k) mustBeVertices.push_back({static_cast<double>(k), false});
 
-  // Seam ranges: edges + 1 points by arc length; anchors inside a range take the nearest free sample.
+  // Seam ranges: edges + 1 points by arc length; anchors inside a range take the nearest free sample,
+  // except smooth segment joints: moving a sample onto one (up to half an edge) would leave it out of step
+  // with its partner on the other side of the seam, a pair that can never close (measured: 9 mm on the
+  // GarmentCode flare skirt's waist, whose arc is split into Bezier segments in the middle).
   std::vector<std::vector<BoundaryPosition>> rangeSamples;
   for (const FixedRange& r : ranges) {
     const double length = boundaryLength(panel, r.from, r.to);
@@ -67,6 +81,7 @@ BoundarySamples sampleBoundary(const Panel& panel, const std::vector<FixedRange>
     for (bool requiredPass : {true, false})
       for (const Anchor& a : mustBeVertices) {
         if (a.required != requiredPass || !strictlyInside(r, a.at, n)) continue;
+        if (!a.required && smoothJoint(panel, static_cast<int>(std::lround(a.at)) % n)) continue;
         const double along = boundaryLength(panel, r.from, a.at);
         const int i = static_cast<int>(std::lround(along / length * r.edges));
         if (i <= 0 || i >= r.edges || taken[static_cast<std::size_t>(i)]) {

@@ -129,6 +129,26 @@ TEST(MeshPattern, UnequalSeamSidesGetTheLongerSidesCount) {
   }
 }
 
+TEST(MeshPattern, SmoothJointsInsideASeamDoNotPullItsSamplesOutOfStep) {
+  // The 200 mm side x = 100 is two straight segments meeting at y = 47 (a joint, not a corner). Its samples
+  // stay at equal arc length, 10 mm apart like its partner's; snapping one onto the joint would leave that
+  // pair 3 mm out of step, a pair that could never close.
+  const PatternDocument doc = documentWith(
+      {polygonPanel("split", {{0, 0}, {100, 0}, {100, 47}, {100, 200}, {0, 200}}),
+       polygonPanel("plain", {{0, 0}, {100, 0}, {100, 200}, {0, 200}})},
+      {test::seam("s", SeamKind::Sewing, {"split", 1.0, 3.0, SeamDirection::Forward}, {"plain", 3.0, 4.0, SeamDirection::Reverse})});
+  Diagnostics diag;
+  const GarmentMesh mesh = meshPattern(doc, {}, &diag);
+  ASSERT_FALSE(diag.hasErrors());
+  const SeamMatch& m = mesh.seams[0];
+  ASSERT_EQ(m.sideA.size(), 21u);
+  ASSERT_EQ(m.sideB.size(), 21u);
+  for (std::size_t i = 0; i < 21; ++i) {
+    EXPECT_NEAR(mesh.points[static_cast<std::size_t>(m.sideA[i])].y(), 10.0 * i, 1e-9);
+    EXPECT_NEAR(mesh.points[static_cast<std::size_t>(m.sideB[i])].y(), 10.0 * i, 1e-9);
+  }
+}
+
 TEST(MeshPattern, SeamRangeMayWrapPastTheLoopStart) {
   // Side from 3.5 to 0.5 crosses the loop start (the corner at 0), which snaps onto one of its samples.
   const PatternDocument doc = documentWith(
