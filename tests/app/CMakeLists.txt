@@ -19,8 +19,12 @@ function(seamster_app_test name)
   endif()
   set(environment "QT_QPA_PLATFORM=xcb")
   if(SEAMSTER_SANITIZE_THREAD)
-    # Qt, GLib, xcb and Mesa are not instrumented: see tsan.supp for what that makes TSan see.
-    list(APPEND environment "TSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+    # Debian's Qt, GLib, xcb and Mesa are not built with -fsanitize=thread: their own accesses go
+    # unwatched, but the malloc, memcmp and pthread calls they make would be intercepted while their
+    # futex-based locks (QMutex, QWaitCondition) stay invisible, so every hand-over through Qt's event
+    # queue or shared data would look like a race. TSan then ignores calls made from uninstrumented
+    # libraries; Seamster's own code, synchronised with std::mutex, std::atomic and joins, is checked.
+    list(APPEND environment "TSAN_OPTIONS=ignore_noninstrumented_modules=1")
   endif()
   set_tests_properties(${name} PROPERTIES LABELS app ENVIRONMENT "${environment}" TIMEOUT 180)
 endfunction()
