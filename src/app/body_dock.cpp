@@ -1,5 +1,6 @@
 #include "body_dock.h"
 
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
@@ -18,14 +19,14 @@ struct Size {
   const char* name;
   double Measurements::*field;
 };
-constexpr Size kSizes[8] = {{"Bust girth", &Measurements::bust_girth},
-                            {"Waist girth", &Measurements::waist_girth},
-                            {"Hip girth", &Measurements::hip_girth},
-                            {"Neck base girth", &Measurements::neck_base_girth},
-                            {"Back waist length", &Measurements::back_waist_length},
-                            {"Inside leg length", &Measurements::inside_leg_length},
-                            {"Arm length", &Measurements::arm_length},
-                            {"Height", &Measurements::height}};
+constexpr Size kSizes[8] = {{QT_TRANSLATE_NOOP("BodyDock", "Bust girth"), &Measurements::bust_girth},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Waist girth"), &Measurements::waist_girth},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Hip girth"), &Measurements::hip_girth},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Neck base girth"), &Measurements::neck_base_girth},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Back waist length"), &Measurements::back_waist_length},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Inside leg length"), &Measurements::inside_leg_length},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Arm length"), &Measurements::arm_length},
+                            {QT_TRANSLATE_NOOP("BodyDock", "Height"), &Measurements::height}};
 
 std::optional<Measurements> measure(const TriMesh& body, QStringList& messages) {
   Diagnostics diag;
@@ -57,7 +58,7 @@ BodyDock::BodyDock(QWidget* parent)
     box->setDecimals(1);
     box->setSingleStep(5.0);
     designBoxes_[static_cast<std::size_t>(i)] = box;
-    grid->addWidget(new QLabel(tr(kSizes[i].name)), i + 1, 0);
+    grid->addWidget(new QLabel(QCoreApplication::translate("BodyDock", kSizes[i].name)), i + 1, 0);
     grid->addWidget(measuredLabels_[static_cast<std::size_t>(i)], i + 1, 1, Qt::AlignRight);
     grid->addWidget(box, i + 1, 2);
   }
