@@ -13,7 +13,11 @@
 
 namespace seamster::app {
 
-SewingController::SewingController(QObject* parent) : QObject(parent), worker_([this] { workerLoop(); }) {}
+SewingController::SewingController(QObject* parent) : QObject(parent), worker_([this] { workerLoop(); }) {
+  // Twice the display rate: a frame waits at most 15 ms to be noticed.
+  poll_.setInterval(15);
+  connect(&poll_, &QTimer::timeout, this, &SewingController::poll);
+}
 
 SewingController::~SewingController() {
   {
@@ -49,6 +53,7 @@ void SewingController::post(Command c) {
   }
   interrupt_ = true;
   wake_.notify_all();
+  poll_.start();
 }
 
 sim::FramePtr SewingController::latestFrame() const {
@@ -91,14 +96,20 @@ void SewingController::publish(sim::FramePtr frame, State state) {
     latest_ = std::move(frame);
     state_ = state;
   }
-  if (!notifyPending_.exchange(true))
-    QMetaObject::invokeMethod(
-        this,
-        [this] {
-          notifyPending_ = false;
-          emit updated();
-        },
-        Qt::QueuedConnection);
+  ++published_;
+}
+
+void SewingController::poll() {
+  const long now = published_.load();
+  if (now != seen_) {
+    seen_ = now;
+    emit updated();
+    return;
+  }
+  // Nothing new: keep polling only while the worker has work (a message not yet handled, a body being
+  // prepared, a run).
+  std::lock_guard lock(mutex_);
+  if (queue_.empty() && !handling_ && state_ != State::Preparing && state_ != State::Running) poll_.stop();
 }
 
 void SewingController::workerLoop() {
@@ -133,6 +144,7 @@ void SewingController::workerLoop() {
       if (!queue_.empty()) {
         command = queue_.front();
         queue_.pop_front();
+        handling_ = true;
       }
       if (queue_.empty()) interrupt_ = false;
     }
@@ -216,6 +228,8 @@ void SewingController::workerLoop() {
         solver.reset();
         break;
     }
+    std::lock_guard lock(mutex_);
+    handling_ = false;
   }
 }
 

@@ -1,13 +1,16 @@
 // Live sewing on a worker thread. The controller owns a std::thread and, on it, the Solver; the GUI
 // talks to it only by messages (Load, Sew, Pause, Step, Reset, Stop) and reads the latest frame from a
-// mutex-guarded slot. Each new frame posts one queued `updated()` to the GUI thread (coalesced: while one
-// is pending no other is posted), so a slow GUI skips frames instead of queueing them. A run is
+// mutex-guarded slot. The worker only counts what it publishes (an atomic); a GUI-thread timer, running
+// while the worker has work, notices a new count and emits `updated()`, so a slow GUI skips frames
+// instead of queueing them, and nothing crosses threads through Qt's event queue (whose locking
+// ThreadSanitizer cannot see in an uninstrumented Qt). A run is
 // interrupted between frames through an atomic flag, so a message takes effect after at most one frame,
 // and destruction cancels and joins. Reset rebuilds the solver from the same setup, and the solver is
 // deterministic, so pausing and stepping never change the result (tested bit for bit).
 #pragma once
 
 #include <QObject>
+#include <QTimer>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -55,7 +58,7 @@ class SewingController : public QObject {
   std::vector<std::string> warnings() const;
 
  signals:
-  /// A new frame or state is ready (queued to the GUI thread, at most one pending).
+  /// A new frame or state is ready (on the GUI thread, at most once per poll).
   void updated();
 
  private:
@@ -63,11 +66,13 @@ class SewingController : public QObject {
   void post(Command c);
   void workerLoop();
   void publish(sim::FramePtr frame, State state);
+  void poll();  // GUI thread: emit updated() when the worker published since the last poll
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Command> queue_;  // guarded by mutex_, as are the fields down to warnings_
   bool quit_ = false;
+  bool handling_ = false;  // the worker took a message and has not finished it
   sim::SimSetup pendingSetup_;
   std::shared_ptr<const TriMesh> pendingBody_;
   sim::FramePtr latest_;
@@ -79,7 +84,9 @@ class SewingController : public QObject {
   std::vector<MeasurePoint> history_;
 
   std::atomic<bool> interrupt_{false};
-  std::atomic<bool> notifyPending_{false};
+  std::atomic<long> published_{0};  // frames and states published so far
+  long seen_ = 0;                    // GUI thread: the count the last poll saw
+  QTimer poll_;                      // GUI thread: runs while the worker may publish
   std::thread worker_;  // last: started once every other member exists
 };
 

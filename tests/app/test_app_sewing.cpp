@@ -147,7 +147,7 @@ class SewingTest : public QObject {
     QCOMPARE(c.state(), SewingController::State::Running);
     QVERIFY(window_->close());
     app_->closeWindow();  // joins the worker after at most one more frame
-    QCoreApplication::processEvents();  // the queued notifications of the gone controller are dropped
+    QCoreApplication::processEvents();  // nothing of the gone controller is left to deliver
   }
 
  private:
