@@ -1,5 +1,6 @@
-// What the app tests share: the real main window on a throw-away recovery folder, screenshots into the
-// build folder, pixel coverage of a picture, and the two latency probes of the sewing test.
+// What the app tests share: the real main window on a throw-away recovery folder, the skirt scene opened in
+// the 3D tab, screenshots into the build folder, pixel coverage of a picture, and the two latency probes of
+// the sewing test.
 #pragma once
 
 #include <QElapsedTimer>
@@ -16,6 +17,7 @@
 #include "main_window.h"
 #include "pattern_style.h"
 #include "recovery_store.h"
+#include "sewing_dock.h"
 
 namespace seamster::app::testing {
 
@@ -53,6 +55,15 @@ class AppWindow {
   std::unique_ptr<DocumentSession> session_;
   std::unique_ptr<MainWindow> window_;
 };
+
+/// Opens the two-panel skirt on the default mannequin, meshed at `edge_mm`, in the 3D tab, and waits until
+/// the garment is placed around the body. False if any of it failed.
+inline bool openSkirtOnTheBody(MainWindow& w, double edge_mm) {
+  if (!w.openFile(SEAMSTER_PATTERNS "/scenes/skirt_two_panel_on_body.json")) return false;
+  w.sewingDock().edgeLength().setValue(edge_mm);
+  w.showTab(1);
+  return QTest::qWaitFor([&] { return w.sewingDock().scene().mesh.vertexCount() > 0; });
+}
 
 inline QString screenshotPath(const QString& name) { return QStringLiteral(SEAMSTER_SCREENSHOTS "/") + name; }
 

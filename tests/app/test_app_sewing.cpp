@@ -32,10 +32,7 @@ class SewingTest : public QObject {
     app_ = std::make_unique<AppWindow>(QSize(1280, 860));
     window_ = &app_->window();
     QVERIFY(app_->exposed());
-    QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/scenes/skirt_two_panel_on_body.json"));
-    window_->sewingDock().edgeLength().setValue(30.0);
-    window_->showTab(1);
-    QTRY_VERIFY(window_->sewingDock().scene().mesh.vertexCount() > 0);
+    QVERIFY(openSkirtOnTheBody(*window_, 30.0));
     window_->view3d().setView(ViewDirection::Front);
   }
 

@@ -49,10 +49,7 @@ class View3DTest : public QObject {
     app_ = std::make_unique<AppWindow>(QSize(1200, 860));
     window_ = &app_->window();
     QVERIFY(app_->exposed());
-    QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/scenes/skirt_two_panel_on_body.json"));
-    window_->sewingDock().edgeLength().setValue(25.0);
-    window_->showTab(1);
-    QTRY_VERIFY(window_->sewingDock().scene().mesh.vertexCount() > 0);
+    QVERIFY(openSkirtOnTheBody(*window_, 25.0));
     window_->view3d().grabFramebuffer();
     QVERIFY2(window_->view3d().glReady(), "no OpenGL 3.3 core context");
   }
