@@ -6,7 +6,8 @@ set(app_sources
   select_tool.cpp draw_panel_tool.cpp seam_tool.cpp dart_tool.cpp internal_line_tool.cpp
   properties_dock.cpp seams_dock.cpp log_dock.cpp mesh_preview.cpp measurements_dock.cpp main_window.cpp
   garment_view_3d.cpp sewing_scene.cpp sewing_controller.cpp sewing_dock.cpp plots_dock.cpp
-  strain_map.cpp ray_pick.cpp scene_renderer.cpp body_dock.cpp surface_path.cpp)
+  strain_map.cpp ray_pick.cpp scene_renderer.cpp body_dock.cpp surface_path.cpp
+  placement_fit.cpp arrange_around_body.cpp draped_garment.cpp)
 list(TRANSFORM app_sources PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 add_library(seamster_app_lib STATIC ${app_sources})

@@ -47,6 +47,11 @@ bool DocumentSession::applyEdit(const Edit& edit, int gesture) {
   return true;
 }
 
+void DocumentSession::applyChange(PatternDocument after, const QString& text) {
+  if (after == document_) return;
+  undo_.push(new EditCommand(*this, document_, std::move(after), text, 0));
+}
+
 void DocumentSession::replaceDocument(const PatternDocument& doc) {
   document_ = doc;
   emit documentChanged();

@@ -32,6 +32,9 @@ class DocumentSession : public QObject {
   /// Applies `edit` as one undo step. Commands with the same `gesture` > 0 merge (one drag, one step).
   /// A refused edit changes nothing, reports why through message() and returns false.
   bool applyEdit(const Edit& edit, int gesture = 0);
+  /// Replaces the document by `after` as one undo step named `text` (changes no Edit can express, such as
+  /// the placements of every panel at once); nothing happens when it equals the current document.
+  void applyChange(PatternDocument after, const QString& text);
   /// A fresh gesture number for a drag.
   int beginGesture() { return ++lastGesture_; }
 

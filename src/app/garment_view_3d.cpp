@@ -9,13 +9,17 @@
 
 #include "pattern_style.h"
 #include "ray_pick.h"
+#include "seamster/core/units.h"
 
 namespace seamster::app {
 
 namespace {
 
 constexpr float kFieldOfView = 35.0f;  // degrees, vertical
+constexpr double kCheckerSquare = 0.05;  // m of fabric
+constexpr double kTurnPerPixel = 0.01;   // radians of an Alt drag
 const QColor kPathColour(0xe0, 0x7b, 0x00);
+const QColor kInsideColour(0xe8, 0x10, 0x10);
 const std::vector<Vec3> kNoPositions;
 const std::vector<Triangle> kNoTriangles;
 
@@ -67,7 +71,8 @@ SceneRequest GarmentView3D::describe() {
   r.frame = frame_;
   r.wireframe = wireframe_;
   r.strainMap = strainMap_;
-  r.ribbon = pathRibbon();
+  r.checker = checker_ ? kCheckerSquare : 0.0;
+  ribbons(r);
   return r;
 }
 
@@ -83,11 +88,19 @@ void GarmentView3D::setGarment(std::vector<Triangle> triangles, std::vector<int>
   g->strain = StrainMap(triangles, flat);
   g->triangles = std::move(triangles);
   g->start = std::move(positions);
+  g->flat = flat;
+  panelColours_.clear();
   for (int panel : panelOf) {
     const QColor c = style::panelFill(panel).darker(115);
-    g->panelColours.emplace_back(c.redF(), c.greenF(), c.blueF());
+    panelColours_.emplace_back(c.redF(), c.greenF(), c.blueF());
   }
-  garment_ = std::move(g);
+  g->panelOf = std::move(panelOf);
+  seams_.clear();
+  seamColours_.clear();
+  warned_.clear();
+  warningText_.clear();
+  drag_ = Drag::None;
+  garment_ = recoloured(std::move(g));
   frame_.reset();
   changed();
   emit surfacesChanged();
@@ -111,6 +124,38 @@ const std::vector<Triangle>& GarmentView3D::garmentTriangles() const {
 void GarmentView3D::setWireframe(bool on) {
   wireframe_ = on;
   changed();
+}
+
+void GarmentView3D::setChecker(bool on) {
+  checker_ = on;
+  changed();
+}
+
+void GarmentView3D::setSeams(std::vector<std::vector<int>> chains, std::vector<QColor> colours) {
+  seams_ = std::move(chains);
+  seamColours_ = std::move(colours);
+  changed();
+}
+
+void GarmentView3D::setSeamLines(bool on) {
+  seamLines_ = on;
+  changed();
+}
+
+void GarmentView3D::setWarning(std::vector<int> vertices, const QString& text) {
+  warned_ = std::move(vertices);
+  warningText_ = text;
+  if (garment_) garment_ = recoloured(garment_);
+  changed();
+}
+
+std::shared_ptr<const GarmentGeometry> GarmentView3D::recoloured(std::shared_ptr<const GarmentGeometry> g) const {
+  auto copy = std::make_shared<GarmentGeometry>(*g);
+  copy->panelColours = panelColours_;
+  const QVector3D inside(kInsideColour.redF(), kInsideColour.greenF(), kInsideColour.blueF());
+  for (int v : warned_)
+    if (v >= 0 && static_cast<std::size_t>(v) < copy->panelColours.size()) copy->panelColours[static_cast<std::size_t>(v)] = inside;
+  return copy;
 }
 
 void GarmentView3D::setStrainMap(bool on) {
@@ -197,25 +242,37 @@ QPointF GarmentView3D::project(const Vec3& p) const {
   return {(ndc.x() + 1.0) * 0.5 * width(), (1.0 - ndc.y()) * 0.5 * height()};
 }
 
-std::vector<Vec3> GarmentView3D::pathRibbon() const {
-  // The path as a ribbon about 3 pixels wide facing the eye (core OpenGL has no wide lines), as
+void GarmentView3D::addRibbon(const std::vector<Vec3>& line, const QColor& colour, SceneRequest& r) const {
+  // A line as a ribbon about 3 pixels wide facing the eye (core OpenGL has no wide lines), as
   // triangle corner triples. It turns with the camera, so it is built for every picture.
   const Vec3 eye = fromQt(viewMatrix().inverted().map(QVector3D(0, 0, 0)));
   const double perPixel = 2.0 * std::tan(0.5 * kFieldOfView * M_PI / 180.0) / std::max(1, height());
-  std::vector<Vec3> corners;
-  for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
-    const Vec3 side = (path_[i + 1] - path_[i]).cross(eye - path_[i]);
+  for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec3 side = (line[i + 1] - line[i]).cross(eye - line[i]);
     if (side.norm() == 0.0) continue;
     Vec3 quad[4];
     for (int k = 0; k < 2; ++k) {
-      const Vec3& p = path_[i + static_cast<std::size_t>(k)];
+      const Vec3& p = line[i + static_cast<std::size_t>(k)];
       const Vec3 offset = side.normalized() * (1.5 * perPixel * (eye - p).norm());
       quad[2 * k] = p - offset;
       quad[2 * k + 1] = p + offset;
     }
-    corners.insert(corners.end(), {quad[0], quad[1], quad[2], quad[1], quad[3], quad[2]});
+    r.ribbon.insert(r.ribbon.end(), {quad[0], quad[1], quad[2], quad[1], quad[3], quad[2]});
   }
-  return corners;
+  r.ribbonColours.resize(r.ribbon.size(), QVector3D(colour.redF(), colour.greenF(), colour.blueF()));
+}
+
+void GarmentView3D::ribbons(SceneRequest& r) const {
+  if (seamLines_) {
+    const std::vector<Vec3>& x = garmentPositions();
+    for (std::size_t s = 0; s < seams_.size(); ++s) {
+      std::vector<Vec3> line;
+      for (int v : seams_[s])
+        if (v >= 0 && static_cast<std::size_t>(v) < x.size()) line.push_back(x[static_cast<std::size_t>(v)]);
+      addRibbon(line, seamColours_[s], r);
+    }
+  }
+  addRibbon(path_, kPathColour, r);
 }
 
 void GarmentView3D::paintOverlay(QPainter& p, double strainRange) {
@@ -230,6 +287,14 @@ void GarmentView3D::paintOverlay(QPainter& p, double strainRange) {
   p.setBrush(Qt::white);
   for (const Vec3& m : markers_) p.drawEllipse(project(m), 4.5, 4.5);
   if (strainMap_ && garment_ && strainRange > 0.0) paintStrainLegend(p, rect(), strainRange);
+  if (!warningText_.isEmpty()) {
+    const QRect box = p.fontMetrics().boundingRect(rect().adjusted(12, 12, -12, -12), Qt::TextWordWrap, warningText_);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 220));
+    p.drawRoundedRect(box.adjusted(-6, -4, 6, 4), 4, 4);
+    p.setPen(kInsideColour.darker(130));
+    p.drawText(box, Qt::TextWordWrap, warningText_);
+  }
 }
 
 QImage GarmentView3D::grabFramebuffer() {
@@ -256,12 +321,56 @@ void GarmentView3D::paintEvent(QPaintEvent*) {
   paintOverlay(p, scene->strainRange);
 }
 
-void GarmentView3D::mousePressEvent(QMouseEvent* e) { lastMouse_ = pressMouse_ = e->position().toPoint(); }
+void GarmentView3D::mousePressEvent(QMouseEvent* e) {
+  lastMouse_ = pressMouse_ = e->position().toPoint();
+  drag_ = Drag::None;
+  const bool move = e->modifiers() & Qt::ShiftModifier, turn = e->modifiers() & Qt::AltModifier;
+  if (e->button() != Qt::LeftButton || !(move || turn) || !panelEditing_ || !garment_) return;
+  // Shift or Alt on a panel drags that panel; elsewhere the drag orbits as usual.
+  const std::optional<SurfacePick> hit = pick(e->position());
+  if (!hit || hit->mesh != SurfacePick::Mesh::Garment) return;
+  const Vec3 eye = fromQt(viewMatrix().inverted().map(QVector3D(0, 0, 0)));
+  drag_ = move ? Drag::Move : Drag::Turn;
+  dragPanel_ = garment_->panelOf[static_cast<std::size_t>(hit->vertex)];
+  dragDepth_ = (hit->point - eye).norm();
+  dragAngle_ = 0.0;
+  dragMotion_ = RigidMotion{};
+  // The garment as drawn now (a frame's positions if one is shown) is what the drag moves.
+  auto start = std::make_shared<GarmentGeometry>(*garment_);
+  start->start = garmentPositions();
+  dragStart_ = std::move(start);
+}
+
+void GarmentView3D::dragPanel(const QPoint& d) {
+  if (drag_ == Drag::Move) {
+    // In the view plane, so the picked point follows the pointer.
+    const QMatrix4x4 inv = viewMatrix().inverted();
+    const double perPixel = 2.0 * dragDepth_ * std::tan(0.5 * kFieldOfView * M_PI / 180.0) / std::max(1, height());
+    const Vec3 right = fromQt(inv.mapVector(QVector3D(1, 0, 0))), up = fromQt(inv.mapVector(QVector3D(0, 1, 0)));
+    dragMotion_.translation += perPixel * (d.x() * right - d.y() * up);
+  } else {
+    // About the vertical line through the body's middle (the garment's if there is no body).
+    Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+    for (const Vec3& p : body_->vertices.empty() ? dragStart_->start : body_->vertices) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    dragAngle_ += kTurnPerPixel * d.x();
+    dragMotion_ = turnAboutVertical(0.5 * (lo + hi), dragAngle_);
+  }
+  auto moved = std::make_shared<GarmentGeometry>(*dragStart_);
+  for (std::size_t v = 0; v < moved->start.size(); ++v)
+    if (moved->panelOf[v] == dragPanel_) moved->start[v] = dragMotion_.apply(moved->start[v]);
+  garment_ = std::move(moved);
+  frame_.reset();
+}
 
 void GarmentView3D::mouseMoveEvent(QMouseEvent* e) {
   const QPoint d = e->position().toPoint() - lastMouse_;
   lastMouse_ = e->position().toPoint();
-  if (e->buttons() & Qt::LeftButton) {
+  if (drag_ != Drag::None && (e->buttons() & Qt::LeftButton)) {
+    dragPanel(d);
+  } else if (e->buttons() & Qt::LeftButton) {
     // Orbit: a full drag across the view turns the camera by about one and a half turns.
     yaw_ -= 0.01f * static_cast<float>(d.x());
     pitch_ = std::clamp(pitch_ + 0.01f * static_cast<float>(d.y()), -1.5f, 1.5f);
@@ -279,8 +388,16 @@ void GarmentView3D::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void GarmentView3D::mouseReleaseEvent(QMouseEvent* e) {
-  // Ctrl+click (without dragging) picks the surface point under the pointer.
   const QPoint moved = e->position().toPoint() - pressMouse_;
+  if (drag_ != Drag::None && e->button() == Qt::LeftButton) {
+    drag_ = Drag::None;
+    if (moved.manhattanLength() == 0) return;
+    RigidMotion mm = dragMotion_;
+    mm.translation *= units::kMillimetresPerMetre;  // the document's unit
+    emit panelMoved(dragPanel_, mm);
+    return;
+  }
+  // Ctrl+click (without dragging) picks the surface point under the pointer.
   if (e->button() != Qt::LeftButton || !(e->modifiers() & Qt::ControlModifier) || moved.manhattanLength() > 3) return;
   if (const std::optional<SurfacePick> hit = pick(e->position())) emit picked(*hit);
 }

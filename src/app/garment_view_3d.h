@@ -1,5 +1,8 @@
-// The 3D view: the body and the garment, each panel in its 2D editor colour or in the strain colour
-// map, orbited, panned and zoomed with the mouse; Ctrl+click picks surface points.
+// The 3D view: the body and the garment, each panel in its 2D editor colour (optionally with a UV checker
+// from the flat panels) or in the strain colour map, its seams drawn as lines, orbited, panned and zoomed
+// with the mouse; Ctrl+click picks surface points; Shift+drag moves a panel in the view plane and Alt+drag
+// turns it about the body's vertical axis (each drag ends in one `panelMoved`); vertices that start inside
+// the body are drawn in a warning colour with a warning text.
 //
 // It is a plain raster widget showing pictures drawn by a SceneRenderer on its own thread (OpenGL 3.3
 // core into an offscreen framebuffer, read back). A QOpenGLWidget would be simpler, but putting one
@@ -18,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "placement_fit.h"
 #include "scene_renderer.h"
 #include "seamster/mesh/tri_mesh.h"
 #include "seamster/sim/sim_frame.h"
@@ -59,6 +63,18 @@ class GarmentView3D : public QWidget {
   /// Frames the body and garment so both fill the view.
   void fit();
   void setWireframe(bool on);
+  /// A checker of 5 cm squares of the flat panels over the panel colours.
+  void setChecker(bool on);
+  bool checker() const { return checker_; }
+  /// The seams as chains of garment vertices (each side of a seam one chain), drawn in `colours` (one per
+  /// chain) on the garment as it moves; `setSeamLines` shows or hides them.
+  void setSeams(std::vector<std::vector<int>> chains, std::vector<QColor> colours);
+  void setSeamLines(bool on);
+  /// Vertices drawn in the warning colour with `text` over the view (empty: none).
+  void setWarning(std::vector<int> vertices, const QString& text);
+  QString warningText() const { return warningText_; }
+  /// Whether Shift/Alt+drag may move panels (not while a run is under way).
+  void setPanelEditing(bool on) { panelEditing_ = on; }
   /// Colours the garment by edge strain against its flat pattern, with a legend (strain_map.h).
   void setStrainMap(bool on);
   bool strainMap() const { return strainMap_; }
@@ -85,6 +101,8 @@ class GarmentView3D : public QWidget {
   void picked(const SurfacePick& pick);
   /// A new body or garment: picked vertex numbers no longer mean the same points.
   void surfacesChanged();
+  /// A Shift or Alt drag ended: `panel` was moved by `motion` (millimetres, world coordinates).
+  void panelMoved(int panel, const RigidMotion& motion);
 
  protected:
   void paintEvent(QPaintEvent* e) override;
@@ -98,7 +116,10 @@ class GarmentView3D : public QWidget {
  private:
   void changed();  // the picture is out of date: ask for a new one (once per event-loop pass)
   SceneRequest describe();
-  std::vector<Vec3> pathRibbon() const;
+  void ribbons(SceneRequest& r) const;
+  void addRibbon(const std::vector<Vec3>& line, const QColor& colour, SceneRequest& r) const;
+  std::shared_ptr<const GarmentGeometry> recoloured(std::shared_ptr<const GarmentGeometry> g) const;
+  void dragPanel(const QPoint& delta);
   void paintOverlay(QPainter& p, double strainRange);
   QMatrix4x4 viewMatrix() const;
   QMatrix4x4 projectionMatrix() const;
@@ -106,9 +127,21 @@ class GarmentView3D : public QWidget {
   std::unique_ptr<SceneRenderer> renderer_;
   long requested_ = 0;
   bool requestQueued_ = false;
-  bool wireframe_ = false, strainMap_ = false;
+  bool wireframe_ = false, strainMap_ = false, checker_ = false, seamLines_ = true, panelEditing_ = true;
   std::shared_ptr<const TriMesh> body_ = std::make_shared<const TriMesh>();
   std::shared_ptr<const GarmentGeometry> garment_;
+  std::vector<QVector3D> panelColours_;  // the garment's colours before any warning colour
+  std::vector<std::vector<int>> seams_;
+  std::vector<QColor> seamColours_;
+  std::vector<int> warned_;
+  QString warningText_;
+  // A panel drag: the panel, whether it turns (Alt) or moves (Shift), the garment as it was at the press,
+  // the motion so far (m) and, for a move, the picked point's distance from the eye.
+  enum class Drag { None, Move, Turn } drag_ = Drag::None;
+  int dragPanel_ = -1;
+  std::shared_ptr<const GarmentGeometry> dragStart_;
+  RigidMotion dragMotion_;
+  double dragDepth_ = 0.0, dragAngle_ = 0.0;
   sim::FramePtr frame_;
   std::vector<Vec3> path_, markers_;
 

@@ -91,7 +91,7 @@ void MainWindow::buildDocks() {
 }
 
 void MainWindow::buildActions() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QMenu* file = fileMenu_ = menuBar()->addMenu(tr("&File"));
   QToolBar* bar = addToolBar(tr("Main"));
   bar->setObjectName("main-toolbar");
   bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
@@ -120,7 +120,7 @@ void MainWindow::buildActions() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export pattern image"), QString(), tr("PNG (*.png)"));
     if (!path.isEmpty() && !view_->grab().save(path)) log_->append(tr("Could not write %1").arg(path), true);
   });
-  file->addSeparator();
+  beforeQuit_ = file->addSeparator();
   add(file, tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -234,6 +234,21 @@ void MainWindow::buildSewing() {
     sew->addAction(a);
     bar->addAction(a);
   }
+  sew->addSeparator();
+  sew->addAction(sewing_->arrangeAction());
+  sew->addAction(sewing_->keepAction());
+  exportGarment_ = new QAction(tr("Export &Garment…"), this);
+  exportGarment_->setShortcut(QKeySequence(tr("Ctrl+Shift+E")));
+  exportGarment_->setToolTip(tr("Write the kept draped state as glTF binary or OBJ (UVs from the flat panels)"));
+  exportGarment_->setEnabled(false);
+  fileMenu_->insertAction(beforeQuit_, exportGarment_);
+  connect(sewing_, &SewingDock::drapedChanged, this,
+          [this] { exportGarment_->setEnabled(sewing_->draped().has_value()); });
+  connect(exportGarment_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export draped garment"), QString(),
+                                                      tr("glTF binary (*.glb);;OBJ (*.obj)"));
+    if (!path.isEmpty()) exportGarment(path);
+  });
   // The garment is placed around the body the first time the 3D view is shown.
   connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
     if (index == 1 && sewing_->scene().mesh.vertexCount() == 0) sewing_->prepare();
@@ -263,9 +278,24 @@ void MainWindow::buildSewing() {
   strainMap_->setShortcut(QKeySequence(tr("Ctrl+5")));
   strainMap_->setToolTip(tr("Colour the garment by how far the cloth is stretched against its pattern"));
   connect(strainMap_, &QAction::toggled, view3d_, &GarmentView3D::setStrainMap);
+  checker_ = viewMenu_->addAction(tr("3D UV C&hecker"));
+  checker_->setCheckable(true);
+  checker_->setToolTip(tr("A checker of 5 cm squares of the flat panels over the garment"));
+  connect(checker_, &QAction::toggled, view3d_, &GarmentView3D::setChecker);
+  seamLines_ = viewMenu_->addAction(tr("3D Seam &Lines"));
+  seamLines_->setCheckable(true);
+  seamLines_->setChecked(true);
+  connect(seamLines_, &QAction::toggled, view3d_, &GarmentView3D::setSeamLines);
   viewMenu_->addAction(sewing_->toggleViewAction());
   viewMenu_->addAction(body_->toggleViewAction());
   viewMenu_->addAction(plots_->toggleViewAction());
+}
+
+QString MainWindow::exportGarment(const QString& path) {
+  const QString error = sewing_->exportDraped(path);
+  statusBar()->showMessage(error.isEmpty() ? tr("Exported %1").arg(path) : tr("Could not export %1: %2").arg(path, error),
+                           8000);
+  return error;
 }
 
 void MainWindow::updateTitle() {

@@ -45,6 +45,14 @@ class MainWindow : public QMainWindow {
   SurfacePath& surfacePath() { return *surfacePath_; }
   /// View → 3D Strain Map (checkable).
   QAction* strainMapAction() { return strainMap_; }
+  /// View → 3D UV Checker and 3D Seam Lines (checkable).
+  QAction* checkerAction() { return checker_; }
+  QAction* seamLinesAction() { return seamLines_; }
+  /// File → Export Garment… (enabled while a draped state is kept).
+  QAction* exportGarmentAction() { return exportGarment_; }
+  /// Writes the draped state to `path` as File → Export Garment… does after its dialog; an empty string
+  /// or the error, which is also shown in the log and status bar.
+  QString exportGarment(const QString& path);
   /// Shows the 2D pattern (0) or the 3D garment (1).
   void showTab(int index) { tabs_->setCurrentIndex(index); }
 
@@ -84,6 +92,9 @@ class MainWindow : public QMainWindow {
   BodyDock* body_ = nullptr;
   SurfacePath* surfacePath_ = nullptr;
   QAction* strainMap_ = nullptr;
+  QAction *checker_ = nullptr, *seamLines_ = nullptr, *exportGarment_ = nullptr;
+  QMenu* fileMenu_ = nullptr;
+  QAction* beforeQuit_ = nullptr;  // the separator above Quit
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QActionGroup* tools_ = nullptr;

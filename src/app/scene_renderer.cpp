@@ -24,16 +24,19 @@ constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 layout(location = 2) in vec3 colour;
+layout(location = 3) in vec2 texcoord;
 uniform mat4 modelView;
 uniform mat4 projection;
 out vec3 viewNormal;
 out vec3 viewPosition;
 out vec3 baseColour;
+out vec2 uv;
 void main() {
   vec4 p = modelView * vec4(position, 1.0);
   viewPosition = p.xyz;
   viewNormal = mat3(modelView) * normal;
   baseColour = colour;
+  uv = texcoord;
   gl_Position = projection * p;
 }
 )";
@@ -42,7 +45,9 @@ constexpr const char* kFragmentShader = R"(#version 330 core
 in vec3 viewNormal;
 in vec3 viewPosition;
 in vec3 baseColour;
+in vec2 uv;
 uniform float lineShade;
+uniform float checker;
 out vec4 fragColour;
 void main() {
   vec3 n = normalize(viewNormal);
@@ -51,13 +56,14 @@ void main() {
   vec3 key = normalize(vec3(0.35, 0.6, 1.0));
   float diffuse = 0.6 * max(dot(n, key), 0.0) + 0.25 * max(dot(n, toEye), 0.0);
   vec3 c = baseColour * (0.22 + diffuse);
+  // The UV checker: squares of the flat pattern, so the fabric's grain and any distortion show.
+  if (checker > 0.0 && mod(floor(uv.x / checker) + floor(uv.y / checker), 2.0) > 0.5) c *= 0.62;
   fragColour = vec4(lineShade > 0.0 ? baseColour * lineShade : c, 1.0);
 }
 )";
 
-constexpr int kFloatsPerVertex = 9;  // position, normal, colour
+constexpr int kFloatsPerVertex = 11;  // position, normal, colour, texture coordinates
 const QVector3D kBodyColour(0.80f, 0.77f, 0.74f);
-const QColor kPathColour(0xe0, 0x7b, 0x00);
 
 // Area-weighted vertex normals: the sum of the unnormalised face normals around each vertex.
 std::vector<Vec3> vertexNormals(const std::vector<Vec3>& p, const std::vector<Triangle>& triangles) {
@@ -133,12 +139,15 @@ class GlScene : protected QOpenGLFunctions_3_3_Core {
     program_.bind();
     uploadBody(r.body);
     out.strainRange = uploadGarment(r);
-    uploadRibbon(r.ribbon);
+    uploadRibbon(r.ribbon, r.ribbonColours);
     program_.setUniformValue("projection", r.projection);
     program_.setUniformValue("modelView", r.view);
     program_.setUniformValue("lineShade", 0.0f);
+    program_.setUniformValue("checker", 0.0f);
     draw(body_);
+    program_.setUniformValue("checker", static_cast<float>(r.checker));
     draw(garment_);
+    program_.setUniformValue("checker", 0.0f);
     if (r.wireframe) {
       // The edges drawn a hair in front of the shaded cloth they lie on.
       glEnable(GL_POLYGON_OFFSET_LINE);
@@ -167,7 +176,8 @@ class GlScene : protected QOpenGLFunctions_3_3_Core {
 
  private:
   void upload(GpuMesh& gpu, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
-              const std::vector<QVector3D>& colours, const std::vector<unsigned>* index) {
+              const std::vector<QVector3D>& colours, const std::vector<unsigned>* index,
+              const std::vector<Vec2>& uv = {}) {
     std::vector<float> interleaved;
     interleaved.reserve(positions.size() * kFloatsPerVertex);
     for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -175,6 +185,8 @@ class GlScene : protected QOpenGLFunctions_3_3_Core {
       for (const Vec3& v : {positions[i], normals[i]})
         for (int k = 0; k < 3; ++k) interleaved.push_back(static_cast<float>(v[k]));
       interleaved.insert(interleaved.end(), {c.x(), c.y(), c.z()});
+      const Vec2 t = uv.empty() ? Vec2::Zero() : uv[i];
+      interleaved.insert(interleaved.end(), {static_cast<float>(t.x()), static_cast<float>(t.y())});
     }
     QOpenGLVertexArrayObject::Binder bind(&gpu.vao);
     gpu.vertices.bind();
@@ -184,9 +196,10 @@ class GlScene : protected QOpenGLFunctions_3_3_Core {
     gpu.indices.allocate(index->data(), static_cast<int>(index->size() * sizeof(unsigned)));
     gpu.indexCount = static_cast<int>(index->size());
     const int stride = kFloatsPerVertex * static_cast<int>(sizeof(float));
-    for (int attribute = 0; attribute < 3; ++attribute) {
+    for (int attribute = 0; attribute < 4; ++attribute) {
       program_.enableAttributeArray(attribute);
-      program_.setAttributeBuffer(attribute, GL_FLOAT, attribute * 3 * static_cast<int>(sizeof(float)), 3, stride);
+      program_.setAttributeBuffer(attribute, GL_FLOAT, attribute * 3 * static_cast<int>(sizeof(float)),
+                                  attribute < 3 ? 3 : 2, stride);
     }
   }
 
@@ -232,17 +245,15 @@ class GlScene : protected QOpenGLFunctions_3_3_Core {
       }
     }
     const std::vector<unsigned> index = newGarment ? indexOf(g.triangles) : std::vector<unsigned>{};
-    upload(garment_, x, vertexNormals(x, g.triangles), colours, newGarment ? &index : nullptr);
+    upload(garment_, x, vertexNormals(x, g.triangles), colours, newGarment ? &index : nullptr, g.flat);
     return strainRange_;
   }
 
-  void uploadRibbon(const std::vector<Vec3>& corners) {
+  void uploadRibbon(const std::vector<Vec3>& corners, const std::vector<QVector3D>& colours) {
     if (corners.empty() && ribbon_.indexCount == 0) return;
     std::vector<unsigned> index(corners.size());
     for (std::size_t i = 0; i < index.size(); ++i) index[i] = static_cast<unsigned>(i);
-    const QVector3D c(kPathColour.redF(), kPathColour.greenF(), kPathColour.blueF());
-    upload(ribbon_, corners, std::vector<Vec3>(corners.size(), Vec3::UnitZ()), std::vector<QVector3D>(corners.size(), c),
-           &index);
+    upload(ribbon_, corners, std::vector<Vec3>(corners.size(), Vec3::UnitZ()), colours, &index);
   }
 
   void draw(GpuMesh& gpu) {

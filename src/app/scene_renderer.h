@@ -31,7 +31,9 @@ namespace seamster::app {
 struct GarmentGeometry {
   std::vector<Triangle> triangles;
   std::vector<Vec3> start;  ///< m
-  std::vector<QVector3D> panelColours;
+  std::vector<Vec2> flat;   ///< m, each vertex in its flat panel: the UVs of the checker texture
+  std::vector<int> panelOf;
+  std::vector<QVector3D> panelColours;  ///< per vertex
   StrainMap strain;
 };
 
@@ -44,7 +46,9 @@ struct SceneRequest {
   std::shared_ptr<const GarmentGeometry> garment;     ///< null: no garment
   sim::FramePtr frame;                                ///< null: the garment's start positions
   bool wireframe = false, strainMap = false;
-  std::vector<Vec3> ribbon;                           ///< the path overlay as triangles (corner triples), m
+  double checker = 0.0;                               ///< m, side of the UV checker's squares; 0: none
+  std::vector<Vec3> ribbon;                           ///< lines on the surfaces (path, seams) as triangles, m
+  std::vector<QVector3D> ribbonColours;               ///< per ribbon corner
 };
 
 struct RenderedScene {

@@ -81,6 +81,16 @@ std::vector<std::string> SewingController::warnings() const {
   return warnings_;
 }
 
+std::vector<int> SewingController::startInsideBody() const {
+  std::lock_guard lock(mutex_);
+  return startInside_;
+}
+
+sim::ColliderPtr SewingController::bodyCollider() const {
+  std::lock_guard lock(mutex_);
+  return bodyCollider_;
+}
+
 std::vector<SewingController::MeasurePoint> SewingController::historySince(std::size_t from, std::size_t* total) const {
   std::lock_guard lock(mutex_);
   *total = history_.size();
@@ -178,6 +188,7 @@ void SewingController::workerLoop() {
           base = std::move(pendingSetup_);
           body = std::move(pendingBody_);
           warnings_.clear();
+          startInside_.clear();
         }
         if (body != fieldBody) {
           // The body's signed distance field, once per body (thesis §4.5: collisions against the body).
@@ -185,7 +196,19 @@ void SewingController::workerLoop() {
                               : nullptr;
           fieldBody = body;
         }
-        if (bodyCollider) base.colliders.push_back(bodyCollider);
+        if (bodyCollider) {
+          // Before the solver pushes them out (with a warning): where the placement puts cloth inside the body.
+          std::vector<int> inside;
+          for (int v = 0; v < base.vertexCount(); ++v)
+            if (bodyCollider->sample(base.positions[static_cast<std::size_t>(v)]).distance < 0.0) inside.push_back(v);
+          std::lock_guard lock(mutex_);
+          startInside_ = std::move(inside);
+          bodyCollider_ = bodyCollider;
+          base.colliders.push_back(bodyCollider);
+        } else {
+          std::lock_guard lock(mutex_);
+          bodyCollider_ = nullptr;
+        }
         loaded = true;
         running = false;
         restart();

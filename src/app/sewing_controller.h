@@ -56,6 +56,11 @@ class SewingController : public QObject {
   std::vector<MeasurePoint> historySince(std::size_t from, std::size_t* total) const;
   /// The solver's warnings after the last finished run.
   std::vector<std::string> warnings() const;
+  /// Vertices of the loaded setup that start inside the body (its collider's distance below zero),
+  /// found by the worker once the body's distance field is ready; empty before then and without a body.
+  std::vector<int> startInsideBody() const;
+  /// The body's collider (its distance field) once the worker has built it, else null.
+  sim::ColliderPtr bodyCollider() const;
 
  signals:
   /// A new frame or state is ready (on the GUI thread, at most once per poll).
@@ -82,6 +87,8 @@ class SewingController : public QObject {
   int framesRun_ = 0;
   std::vector<std::string> warnings_;
   std::vector<MeasurePoint> history_;
+  std::vector<int> startInside_;
+  sim::ColliderPtr bodyCollider_;  // immutable once built; the pointer is what the mutex guards
 
   std::atomic<bool> interrupt_{false};
   std::atomic<long> published_{0};  // frames and states published so far

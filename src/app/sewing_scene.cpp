@@ -3,9 +3,11 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
 
 #include "seamster/io/body_import.h"
 #include "seamster/mesh/mesh_pattern.h"
+#include "seamster/sim/fabric_presets.h"
 #include "seamster/sim/garment_setup.h"
 
 namespace seamster::app {
@@ -33,14 +35,23 @@ std::shared_ptr<const TriMesh> loadBodyMesh(const QString& path, Diagnostics& di
   return std::make_shared<const TriMesh>(std::move(load.body->mesh));
 }
 
-SewingScene makeSewingScene(const PatternDocument& doc, double edge_mm, std::shared_ptr<const TriMesh> body) {
+SewingScene makeSewingScene(const PatternDocument& doc, const SewingParameters& parameters,
+                            std::shared_ptr<const TriMesh> body) {
   SewingScene scene;
+  std::optional<Fabric> preset;
+  if (!parameters.fabric.empty() && !(preset = sim::fabricPreset(parameters.fabric))) {
+    scene.diagnostics.error("", "no fabric preset named '" + parameters.fabric + "'");
+    return scene;
+  }
   MeshOptions options;
-  options.edgeLength_mm = edge_mm;
+  options.edgeLength_mm = parameters.edge_mm;
   scene.mesh = meshPattern(doc, options, &scene.diagnostics);
   if (!scene.ok()) return scene;
   scene.setup = sim::makeGarmentSetup(doc, scene.mesh, &scene.diagnostics);
-  scene.setup.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::ImplicitEuler);
+  scene.setup.integrator = sim::defaultIntegratorSettings(parameters.method);
+  scene.setup.sewing.method = parameters.sewing;
+  scene.setup.sewing.schedule.rampFrames = parameters.rampFrames;
+  if (preset) std::fill(scene.setup.panelFabrics.begin(), scene.setup.panelFabrics.end(), *preset);
   scene.body = std::move(body);
   return scene;
 }

@@ -7,6 +7,7 @@
 #include <QString>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "seamster/core/diagnostics.h"
 #include "seamster/mesh/garment_mesh.h"
@@ -14,6 +15,15 @@
 #include "seamster/sim/sim_setup.h"
 
 namespace seamster::app {
+
+/// What a user chooses in the Sewing dock between runs; each run gets a setup built from these.
+struct SewingParameters {
+  double edge_mm = 20.0;  ///< particle distance: the target mesh edge length (thesis §3.3.3)
+  sim::IntegratorKind method = sim::IntegratorKind::ImplicitEuler;
+  sim::SewingMethod sewing = sim::SewingMethod::FiveSpring;
+  double rampFrames = 45.0;  ///< frames over which the sewing stiffness grows to full (§4.6.1)
+  std::string fabric;        ///< a preset for every panel (fabric_presets.h); empty: the pattern's own fabrics
+};
 
 struct SewingScene {
   GarmentMesh mesh;
@@ -29,9 +39,11 @@ QString bodyPathFor(const PatternDocument& doc, const QString& documentPath);
 /// The shipped default mannequin, bodies/mannequin_size38.obj next to the executable or in the source tree.
 QString defaultBodyPath();
 
-/// Meshes the document at `edge_mm` and builds the solver setup (implicit Euler defaults). `body` is
-/// taken as is (the caller loads it once, see loadBodyMesh).
-SewingScene makeSewingScene(const PatternDocument& doc, double edge_mm, std::shared_ptr<const TriMesh> body);
+/// Meshes the document at the parameters' particle distance and builds the solver setup with their method,
+/// sewing springs, ramp and fabric (the method's default step settings). `body` is taken as is (the caller
+/// loads it once, see loadBodyMesh). An unknown fabric preset is an error.
+SewingScene makeSewingScene(const PatternDocument& doc, const SewingParameters& parameters,
+                            std::shared_ptr<const TriMesh> body);
 
 /// Loads and prepares a body file; null with the messages in `diag` when it cannot be used.
 std::shared_ptr<const TriMesh> loadBodyMesh(const QString& path, Diagnostics& diag);

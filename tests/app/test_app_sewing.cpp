@@ -1,13 +1,21 @@
 // Live sewing from the window: Sew on the two-panel skirt (30 mm particle distance) runs on the worker
 // thread to `settled` with the 3D view and the Plots dock following it, while a 10 ms GUI timer never
-// waits 50 ms more than it should; Pause, Step, Reset and Sew again end bit for bit where one
-// uninterrupted run ends; closing the window mid-run ends cleanly. Screenshots: the skirt before and
-// after sewing, its strain map, the plots and the whole window.
+// waits 50 ms more than it should; the result kept as the draped state exports to glTF binary and OBJ
+// with the frame's vertices, triangles and the panels' UVs, and an export that cannot be written leaves
+// nothing behind; Pause, Step, Reset and Sew again end bit for bit where one uninterrupted run ends; the
+// solver parameters are locked during a run and the next run takes the new ones; closing the window
+// mid-run ends cleanly. Screenshots: the skirt before and after sewing, its strain map, the plots and
+// the whole window.
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <QStatusBar>
 
 #include "app_harness.h"
 #include "garment_view_3d.h"
 #include "plots_dock.h"
 #include "sewing_dock.h"
+#include "seamster/io/garment_import.h"
 
 using namespace seamster;
 using namespace seamster::app;
@@ -16,6 +24,20 @@ using namespace seamster::app::testing;
 namespace {
 
 constexpr int kRunTimeoutMs = 240000;
+
+// Every mesh of the file carries 2D texture coordinates, all within the flat panels' extent (m).
+bool everyMeshHasUVs(const QString& path, double extent) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path.toStdString(), 0);
+  if (!scene || scene->mNumMeshes == 0) return false;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!mesh->HasTextureCoords(0)) return false;
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v)
+      if (std::abs(mesh->mTextureCoords[0][v].x) > extent || std::abs(mesh->mTextureCoords[0][v].y) > extent) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -100,6 +122,42 @@ class SewingTest : public QObject {
     window_->plotsDock().resize(900, 520);
     QVERIFY(window_->plotsDock().exportImage(screenshotPath("sewing_plots.png")));
     uninterrupted_ = last->positions;
+    keepAndExport(last);
+  }
+
+  void parametersAreLockedDuringARunAndTakenByTheNext() {
+    SewingDock& dock = window_->sewingDock();
+    SewingController& c = dock.controller();
+    QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Ready, kRunTimeoutMs);
+    const int at30 = dock.scene().mesh.vertexCount();
+    QVERIFY(dock.edgeLength().isEnabled() && dock.method().isEnabled() && dock.fabric().isEnabled());
+    dock.sewAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame >= 2, kRunTimeoutMs);
+    for (QWidget* control : std::initializer_list<QWidget*>{&dock.edgeLength(), &dock.method(), &dock.sewingMethod(),
+                                                            &dock.rampFrames(), &dock.fabric()})
+      QVERIFY2(!control->isEnabled(), "a solver parameter can be changed during a run");
+    dock.stopAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Stopped, kRunTimeoutMs);
+    QTRY_VERIFY(dock.edgeLength().isEnabled());
+    // A longer particle distance, XPBD, constraint sewing, a short ramp and denim for every panel.
+    dock.edgeLength().setValue(45.0);
+    dock.method().setCurrentIndex(dock.method().findText("xpbd"));
+    dock.sewingMethod().setCurrentIndex(dock.sewingMethod().findText("constraint"));
+    dock.rampFrames().setValue(10.0);
+    dock.fabric().setCurrentIndex(dock.fabric().findText("denim"));
+    QTRY_VERIFY_WITH_TIMEOUT(dock.scene().mesh.vertexCount() != at30, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(c.state() == SewingController::State::Ready, kRunTimeoutMs);
+    const sim::SimSetup& setup = dock.scene().setup;
+    qInfo("vertices: %d at 30 mm, %d at 45 mm", at30, dock.scene().mesh.vertexCount());
+    QVERIFY(dock.scene().mesh.vertexCount() < at30 * 0.6);  // about (30/45)² of them
+    QCOMPARE(setup.integrator.kind, sim::IntegratorKind::Xpbd);
+    QCOMPARE(setup.sewing.method, sim::SewingMethod::ConstraintForce);
+    QCOMPARE(setup.sewing.schedule.rampFrames, 10.0);
+    for (const Fabric& f : setup.panelFabrics) QCOMPARE(QString::fromStdString(f.name), QString("denim"));
+    // The next run sews that mesh.
+    dock.stepAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame == 1, kRunTimeoutMs);
+    QCOMPARE(static_cast<int>(c.latestFrame()->positions.size()), dock.scene().mesh.vertexCount());
   }
 
   void pauseStepResetAndSewAgainGiveTheSameGarment() {
@@ -148,6 +206,49 @@ class SewingTest : public QObject {
   }
 
  private:
+  // Sew → Keep Draped State, then File → Export Garment… to .glb and .obj (read back: the frame's vertex
+  // and triangle counts, UVs on every panel), and once into a folder that cannot be written.
+  void keepAndExport(const sim::FramePtr& last) {
+    SewingDock& dock = window_->sewingDock();
+    QVERIFY(!window_->exportGarmentAction()->isEnabled());
+    QVERIFY(dock.keepAction()->isEnabled());
+    dock.keepAction()->trigger();
+    QVERIFY(dock.draped());
+    QCOMPARE(dock.draped()->frame, last->frame);
+    QVERIFY(window_->exportGarmentAction()->isEnabled());
+    const GarmentMesh& mesh = dock.scene().mesh;
+    double extent = 0.0;
+    for (const Vec2& p : mesh.points) extent = std::max(extent, p.cwiseAbs().maxCoeff() * 1e-3);
+    for (const QString& name : {QString("skirt.glb"), QString("skirt.obj")}) {
+      const QString path = app_->filePath(name);
+      QCOMPARE(window_->exportGarment(path), QString());
+      const GarmentImport back = importGarmentMesh(path.toStdString());
+      QVERIFY2(back.garment, qPrintable(name));
+      qInfo("%s: %zu vertices, %zu triangles (frame: %zu, mesh: %d)", qPrintable(name),
+            back.garment->mesh.vertices.size(), back.garment->mesh.triangles.size(), last->positions.size(),
+            mesh.triangleCount());
+      QCOMPARE(back.garment->mesh.vertices.size(), last->positions.size());
+      QCOMPARE(static_cast<int>(back.garment->mesh.triangles.size()), mesh.triangleCount());
+      QVERIFY2(everyMeshHasUVs(path, extent * 1.0001), qPrintable(name + " has no UVs"));
+      // The positions are the sewn ones: the bounding boxes agree to float precision.
+      Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9), flo = lo, fhi = hi;
+      for (const Vec3& p : back.garment->mesh.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      for (const Vec3& p : last->positions) flo = flo.cwiseMin(p), fhi = fhi.cwiseMax(p);
+      QVERIFY((lo - flo).norm() < 1e-5 && (hi - fhi).norm() < 1e-5);
+    }
+    // A folder without write permission: an error in the log and status bar, no file, no temporary left.
+    QDir(app_->filePath("")).mkdir("locked");
+    const QString locked = app_->filePath("locked");
+    QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
+    const QString target = locked + "/skirt.glb";
+    const QString error = window_->exportGarment(target);
+    qInfo("export into a read-only folder: %s", qPrintable(error));
+    QVERIFY(!error.isEmpty());
+    QVERIFY(QDir(locked).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty());
+    QVERIFY(window_->statusBar()->currentMessage().contains("Could not export"));
+    QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+  }
+
   std::unique_ptr<AppWindow> app_;
   MainWindow* window_ = nullptr;
   std::vector<Vec3> uninterrupted_;
