@@ -10,9 +10,11 @@
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <QStatusBar>
+#include <unistd.h>
 
 #include "app_harness.h"
 #include "garment_view_3d.h"
+#include "log_dock.h"
 #include "plots_dock.h"
 #include "sewing_dock.h"
 #include "seamster/io/garment_import.h"
@@ -236,16 +238,25 @@ class SewingTest : public QObject {
       for (const Vec3& p : last->positions) flo = flo.cwiseMin(p), fhi = fhi.cwiseMax(p);
       QVERIFY((lo - flo).norm() < 1e-5 && (hi - fhi).norm() < 1e-5);
     }
-    // A folder without write permission: an error in the log and status bar, no file, no temporary left.
-    QDir(app_->filePath("")).mkdir("locked");
+    // Into a folder that cannot be written (a path through a plain file: the tests may run as root, whom
+    // permissions do not stop): an error in the log and status bar, and nothing left in the test's folder.
+    QFile plain(app_->filePath("not-a-folder"));
+    QVERIFY(plain.open(QIODevice::WriteOnly));
+    plain.close();
+    const QStringList before = QDir(app_->filePath("")).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+    const QString error = window_->exportGarment(app_->filePath("not-a-folder/skirt.glb"));
+    qInfo("export into a path through a plain file: %s", qPrintable(error));
+    QVERIFY(!error.isEmpty());
+    QCOMPARE(QDir(app_->filePath("")).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden), before);
+    QCOMPARE(QFileInfo(plain).size(), 0);
+    QVERIFY(window_->statusBar()->currentMessage().contains("Could not export"));
+    QVERIFY(window_->logDock().text().contains("Could not export"));
+    if (geteuid() == 0) return;  // root writes into read-only folders
+    QVERIFY(QDir(app_->filePath("")).mkdir("locked"));
     const QString locked = app_->filePath("locked");
     QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
-    const QString target = locked + "/skirt.glb";
-    const QString error = window_->exportGarment(target);
-    qInfo("export into a read-only folder: %s", qPrintable(error));
-    QVERIFY(!error.isEmpty());
+    QVERIFY(!window_->exportGarment(locked + "/skirt.glb").isEmpty());
     QVERIFY(QDir(locked).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty());
-    QVERIFY(window_->statusBar()->currentMessage().contains("Could not export"));
     QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
   }
 
