@@ -1,0 +1,114 @@
+// Speed of cloth–cloth self-collision (src/sim/self_collision.cpp): one resolve(), vertex–triangle then
+// edge–edge proximity, on two states. (a) The ten-panel skirt at 14 mm edges after 150 frames of XPBD
+// sewing on the mannequin (40 substeps, as `seamster-cli sew --method xpbd --substeps 40`): the state the
+// solver meets once a frame. (b) Two 40 × 40 sheets of 1 cm squares 1 mm apart, turned 30° against each
+// other: every vertex and most crossing edges are closer than the 2 mm thickness, so the narrow phase and
+// the response dominate. One thread; the state is restored (untimed) before every call.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "bench_sim_scene.h"
+#include "cloth_model.h"
+#include "cloth_state.h"
+#include "seam_welds.h"
+#include "seamster/sim/fabric_presets.h"
+#include "seamster/sim/solver.h"
+#include "self_collision.h"
+
+namespace {
+
+using namespace seamster;
+
+struct Scene {
+  sim::SimSetup setup;
+  sim::ClothState state;  ///< positions, and velocities over the last frame
+};
+
+Scene skirtAfter150Frames() {
+  Scene s{bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true), {}};
+  s.setup.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::Xpbd);
+  s.setup.integrator.substeps = 40;
+  s.setup.stop.maxFrames = 150;
+  s.setup.stop.settleFraction = 0.0;
+  sim::Solver solver(s.setup);
+  std::vector<Vec3> previous;
+  while (!solver.finished()) {
+    previous = solver.frame()->positions;
+    solver.step();
+  }
+  s.state.x = solver.frame()->positions;
+  for (size_t v = 0; v < previous.size(); ++v)
+    s.state.v.push_back((s.state.x[v] - previous[v]) / s.setup.integrator.frameTime);
+  return s;
+}
+
+// An n × n grid of `spacing` squares in the plane y = 0, centred on the origin, one panel.
+void addSheet(sim::SimSetup& s, int n, double spacing, const Eigen::Isometry3d& place) {
+  const int first = s.vertexCount(), panel = static_cast<int>(s.panelFabrics.size());
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const Vec2 p((i - 0.5 * n) * spacing, (j - 0.5 * n) * spacing);
+      s.flat.push_back(p);
+      s.positions.push_back(place * Vec3(p.x(), 0.0, -p.y()));
+      s.panelOf.push_back(panel);
+    }
+  const auto id = [&](int i, int j) { return first + j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      s.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      s.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  s.panelFabrics.push_back(sim::defaultFabric());
+  s.panelGrain.emplace_back(0.0, 1.0);
+}
+
+Scene twoOverlappingSheets() {
+  Scene s;
+  addSheet(s.setup, 40, 0.01, Eigen::Isometry3d::Identity());
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.translate(Vec3(0.0, 1e-3, 0.0)).rotate(Eigen::AngleAxisd(M_PI / 6.0, Vec3::UnitY()));
+  addSheet(s.setup, 40, 0.01, turned);
+  s.setup.touchingPanels = {{0, 0}, {0, 1}, {1, 1}};
+  s.state.x = s.setup.positions;
+  s.state.v.assign(s.state.x.size(), Vec3(0.0, 0.0, 0.0));
+  for (size_t v = s.state.x.size() / 2; v < s.state.x.size(); ++v) s.state.v[v] = Vec3(0.0, -0.05, 0.0);  // closing
+  return s;
+}
+
+void timeResolve(benchmark::State& st, const Scene& scene) {
+  const sim::ClothModel model = sim::buildClothModel(scene.setup);
+  sim::SelfCollision collision(scene.setup, model);
+  sim::SeamWelds welds(model.vertexCount());
+  welds.snap(model.seamPairs, scene.state.x, scene.setup.sewing.snapDistance);
+  sim::WorkerPool pool(1);
+  sim::ClothState state;
+  int pushed = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    state = scene.state;
+    st.ResumeTiming();
+    pushed = collision.resolve(state, welds, pool);
+  }
+  st.counters["vertices"] = model.vertexCount();
+  st.counters["pushed"] = pushed;
+}
+
+void BM_SelfCollisionTenPanelSkirt(benchmark::State& st) {
+  static const Scene scene = skirtAfter150Frames();
+  timeResolve(st, scene);
+}
+
+void BM_SelfCollisionTwoOverlappingSheets(benchmark::State& st) {
+  static const Scene scene = twoOverlappingSheets();
+  timeResolve(st, scene);
+}
+
+BENCHMARK(BM_SelfCollisionTenPanelSkirt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTwoOverlappingSheets)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
