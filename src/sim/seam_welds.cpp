@@ -1,6 +1,8 @@
 #include "seam_welds.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace seamster::sim {
@@ -30,6 +32,42 @@ int SeamWelds::snap(const std::vector<SeamPair>& pairs, const std::vector<Vec3>&
   for (auto& g : byRoot)
     if (g.size() > 1) groups_.push_back(std::move(g));
   return added;
+}
+
+void SeamWelds::tighten(const std::vector<SeamPair>& pairs, const std::vector<Vec3>& x, double rate, double reach) {
+  gapLimit_.resize(pairs.size(), std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    const SeamPair& p = pairs[i];
+    if (!p.weld || welded(p.a, p.b)) continue;
+    if (std::isfinite(gapLimit_[i])) {
+      gapLimit_[i] = std::max(0.0, gapLimit_[i] - rate);
+    } else {
+      const double gap = (x[p.a] - x[p.b]).norm();
+      if (gap < reach) gapLimit_[i] = gap;
+    }
+  }
+}
+
+void SeamWelds::holdZipped(const std::vector<SeamPair>& pairs, ClothState& state, const std::vector<double>& mass,
+                           const std::vector<char>& pinned) const {
+  for (size_t i = 0; i < gapLimit_.size(); ++i) {
+    const SeamPair& p = pairs[i];
+    if (!std::isfinite(gapLimit_[i]) || welded(p.a, p.b)) continue;
+    const Vec3 d = state.x[p.b] - state.x[p.a];
+    const double gap = d.norm();
+    if (gap <= gapLimit_[i]) continue;
+    const double wa = pinned[p.a] ? 0.0 : 1.0 / mass[p.a], wb = pinned[p.b] ? 0.0 : 1.0 / mass[p.b];
+    if (wa + wb <= 0.0) continue;
+    const Vec3 n = d / gap;
+    const double close = gap - gapLimit_[i];
+    state.x[p.a] += wa / (wa + wb) * close * n;
+    state.x[p.b] -= wb / (wa + wb) * close * n;
+    const double opening = (state.v[p.b] - state.v[p.a]).dot(n);
+    if (opening > 0.0) {
+      state.v[p.a] += wa / (wa + wb) * opening * n;
+      state.v[p.b] -= wb / (wa + wb) * opening * n;
+    }
+  }
 }
 
 void SeamWelds::enforce(ClothState& state, const std::vector<double>& mass, const std::vector<char>& pinned) const {

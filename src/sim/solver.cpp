@@ -123,6 +123,7 @@ class SolverState {
     if (setup.collision.selfCollision && lastOfFrame) selfCollision.resolve(state, welds, pool);
     respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed,
                        nearColliders, contacts, pool);
+    welds.holdZipped(model.seamPairs, state, model.mass, pinned);
     welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
     welds.enforce(state, model.mass, pinned);
   }
@@ -245,6 +246,10 @@ FramePtr Solver::step() {
                         std::to_string(s.substeps) + " steps per frame");
   }
 
+  const SewingSettings& sew = s.setup.sewing;
+  if (sewing && sew.zipperRate > 0.0 && last.frame >= sew.schedule.rampFrames + sew.zipperAfterFrames) {
+    s.welds.tighten(s.model.seamPairs, s.state.x, sew.zipperRate, sew.zipperReach);
+  }
   next->frame = last.frame + 1;
   next->time = last.time + s.setup.integrator.frameTime;
   next->measures = s.measure(last.positions);

@@ -53,6 +53,13 @@ struct SewingSettings {
   double snapDistance = 1.5e-3;  ///< m; a pair closer than this is snapped together and stays welded
   bool gravityWhileSewing = false;  ///< thesis §4.4.2: sew without gravity, drape once seams are closed
   int sewingFrameLimit = 240;    ///< frames after which gravity comes on even if some pair is still open
+  /// The zipper: once the ramp has held full stiffness this many frames, every pair the springs leave open
+  /// (closer than zipperReach) gets a gap limit that shrinks by zipperRate per frame until the pair snaps.
+  /// Springs alone stall at corners where three or four panels meet, where closing takes more than the
+  /// cloth's own stiffness.
+  int zipperAfterFrames = 15;
+  double zipperRate = 1e-3;   ///< m per frame closed by the zipper; 0 switches it off
+  double zipperReach = 0.05;  ///< m; farther pairs are left to the springs (a zipper must not drag cloth across the body)
 };
 
 struct CollisionSettings {
