@@ -154,7 +154,8 @@ std::shared_ptr<const GarmentGeometry> GarmentView3D::recoloured(std::shared_ptr
   copy->panelColours = panelColours_;
   const QVector3D inside(kInsideColour.redF(), kInsideColour.greenF(), kInsideColour.blueF());
   for (int v : warned_)
-    if (v >= 0 && static_cast<std::size_t>(v) < copy->panelColours.size()) copy->panelColours[static_cast<std::size_t>(v)] = inside;
+    if (v >= 0 && static_cast<std::size_t>(v) < copy->panelColours.size())
+      copy->panelColours[static_cast<std::size_t>(v)] = inside;
   return copy;
 }
 
@@ -329,10 +330,9 @@ void GarmentView3D::mousePressEvent(QMouseEvent* e) {
   // Shift or Alt on a panel drags that panel; elsewhere the drag orbits as usual.
   const std::optional<SurfacePick> hit = pick(e->position());
   if (!hit || hit->mesh != SurfacePick::Mesh::Garment) return;
-  const Vec3 eye = fromQt(viewMatrix().inverted().map(QVector3D(0, 0, 0)));
   drag_ = move ? Drag::Move : Drag::Turn;
   dragPanel_ = garment_->panelOf[static_cast<std::size_t>(hit->vertex)];
-  dragDepth_ = (hit->point - eye).norm();
+  dragDepth_ = -viewMatrix().map(toQt(hit->point)).z();  // along the view axis: the eye looks down −z
   dragAngle_ = 0.0;
   dragMotion_ = RigidMotion{};
   // The garment as drawn now (a frame's positions if one is shown) is what the drag moves.

@@ -136,7 +136,7 @@ class GarmentView3D : public QWidget {
   std::vector<int> warned_;
   QString warningText_;
   // A panel drag: the panel, whether it turns (Alt) or moves (Shift), the garment as it was at the press,
-  // the motion so far (m) and, for a move, the picked point's distance from the eye.
+  // the motion so far (m) and, for a move, the picked point's depth in front of the eye.
   enum class Drag { None, Move, Turn } drag_ = Drag::None;
   int dragPanel_ = -1;
   std::shared_ptr<const GarmentGeometry> dragStart_;

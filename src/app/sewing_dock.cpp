@@ -67,7 +67,8 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
   ramp_->setSuffix(tr(" frames"));
   ramp_->setToolTip(tr("Frames over which the sewing stiffness grows to full (thesis §4.6.1); 0: full at once"));
   fabric_->addItem(tr("pattern's fabrics"), QString());
-  for (const Fabric& f : sim::fabricPresets()) fabric_->addItem(QString::fromStdString(f.name), QString::fromStdString(f.name));
+  for (const Fabric& f : sim::fabricPresets())
+    fabric_->addItem(QString::fromStdString(f.name), QString::fromStdString(f.name));
   fabric_->setToolTip(tr("A fabric preset for every panel, or the fabrics the pattern names"));
   // Two lines held whatever the text: a label that resized with each frame's text would lay out the
   // dock again for every frame.
@@ -259,9 +260,13 @@ void SewingDock::showStartWarning() {
   std::map<int, int> perPanel;
   for (int v : inside) ++perPanel[scene_.mesh.panelOf[static_cast<std::size_t>(v)]];
   QStringList panels;
-  for (const auto& [panel, count] : perPanel)
-    panels << tr("%1 (%2 vertices)").arg(QString::fromStdString(scene_.mesh.panels[static_cast<std::size_t>(panel)].name)).arg(count);
-  startWarning_ = panels.isEmpty() ? QString() : tr("Inside the body: %1. Move the panels out or use Arrange Around Body.").arg(panels.join(", "));
+  for (const auto& [panel, count] : perPanel) {
+    const std::string& name = scene_.mesh.panels[static_cast<std::size_t>(panel)].name;
+    panels << tr("%1 (%2 vertices)").arg(QString::fromStdString(name)).arg(count);
+  }
+  startWarning_ = panels.isEmpty() ? QString()
+                                   : tr("Inside the body: %1. Move the panels out or use Arrange Around Body.")
+                                         .arg(panels.join(", "));
   view_.setWarning(inside, startWarning_);
   if (!startWarning_.isEmpty()) {
     status_->setText(startWarning_);

@@ -136,6 +136,11 @@ class PlacementTest : public QObject {
     QVERIFY(std::abs(shift.z()) < 0.05 * shift.x());
     QVERIFY((movedTo.rotation_deg - before.rotation_deg).norm() < 1e-6);
     QVERIFY(waitPlaced());
+    // The point picked (the panel's middle) followed the pointer.
+    const QPointF followed = view.project(frontCentre());
+    qInfo("the picked point ends at (%.1f, %.1f), the pointer at (%d, %d)", followed.x(), followed.y(), at.x() + 60,
+          at.y() - 30);
+    QVERIFY((followed - QPointF(at + QPoint(60, -30))).manhattanLength() < 3.0);
     QVERIFY(view.grabFramebuffer().save(screenshotPath("placement_shift_drag.png")));
 
     // Alt+drag by 50 px turns the panel by 0.5 rad about the vertical axis through the body's middle.

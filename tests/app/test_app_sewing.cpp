@@ -156,6 +156,10 @@ class SewingTest : public QObject {
     QCOMPARE(setup.sewing.method, sim::SewingMethod::ConstraintForce);
     QCOMPARE(setup.sewing.schedule.rampFrames, 10.0);
     for (const Fabric& f : setup.panelFabrics) QCOMPARE(QString::fromStdString(f.name), QString("denim"));
+    dock.show();
+    dock.raise();
+    QTRY_VERIFY(dock.statusLabel().text().contains("ready"));
+    QVERIFY(dock.grab().save(screenshotPath("sewing_dock_parameters.png")));
     // The next run sews that mesh.
     dock.stepAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame == 1, kRunTimeoutMs);
