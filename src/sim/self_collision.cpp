@@ -58,7 +58,68 @@ std::pair<double, double> closestSegmentParameters(const Vec3& p1, const Vec3& q
   return {s, t};
 }
 
+// An edge's boxes as one grid cell lists them, copied next to each other so the pair loop reads them from
+// the cache.
+struct ListedEdge {
+  Vec3 lo, hi, grownLo, grownHi;  ///< the edge's box, and the same grown by the thickness
+  std::int64_t cell;
+  int edge;
+};
+
+// The broad phase of edge e before f: e's box farther than the thickness from f's along some axis.
+bool boxesApart(const ListedEdge& e, const ListedEdge& f) {
+  return (e.lo.x() > f.grownHi.x()) | (e.lo.y() > f.grownHi.y()) | (e.lo.z() > f.grownHi.z()) |
+         (f.grownLo.x() > e.hi.x()) | (f.grownLo.y() > e.hi.y()) | (f.grownLo.z() > e.hi.z());
+}
+
 }  // namespace
+
+std::int64_t SpatialHash::key(int i, int j, int k) {
+  // 21 bits per axis: ±1 million cells, far beyond any garment at centimetre cells.
+  const auto pack = [](int c) { return static_cast<std::int64_t>(c + (1 << 20)) & ((1 << 21) - 1); };
+  return (pack(i) << 42) | (pack(j) << 21) | pack(k);
+}
+
+std::size_t SpatialHash::slotOf(std::int64_t key) const {
+  // Fibonacci hashing (Knuth, TAOCP vol. 3 §6.4): the top bits of the key times 2⁶⁴/φ.
+  return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> (64 - bits_));
+}
+
+void SpatialHash::build(const std::vector<CellBox>& boxes) {
+  const auto forEachCell = [](const CellBox& b, const auto& visit) {
+    for (int i = b.lo[0]; i <= b.hi[0]; ++i)
+      for (int j = b.lo[1]; j <= b.hi[1]; ++j)
+        for (int k = b.lo[2]; k <= b.hi[2]; ++k)
+          visit(key(i, j, k), (i == b.lo[0] ? 1 : 0) | (j == b.lo[1] ? 2 : 0) | (k == b.lo[2] ? 4 : 0));
+  };
+  std::size_t total = 0;
+  for (const CellBox& b : boxes)
+    total += static_cast<std::size_t>(b.hi[0] - b.lo[0] + 1) * static_cast<std::size_t>(b.hi[1] - b.lo[1] + 1) *
+             static_cast<std::size_t>(b.hi[2] - b.lo[2] + 1);
+  // A slot per four entries: a cell lists a dozen items, so few cells share a slot.
+  bits_ = 1;
+  while ((std::size_t{4} << bits_) < total) ++bits_;
+  const std::size_t groups = std::size_t{8} << bits_;
+  start_.assign(groups + 1, 0);
+  for (const CellBox& b : boxes)
+    forEachCell(b, [&](std::int64_t cell, int lowest) { ++start_[8 * slotOf(cell) + lowest + 1]; });
+  for (std::size_t g = 0; g < groups; ++g) start_[g + 1] += start_[g];
+  fill_.assign(start_.begin(), start_.end() - 1);
+  entries_.resize(total);
+  for (int item = 0; item < static_cast<int>(boxes.size()); ++item)
+    forEachCell(boxes[item], [&](std::int64_t cell, int lowest) {
+      entries_[static_cast<std::size_t>(fill_[8 * slotOf(cell) + lowest]++)] = {cell, item};
+    });
+}
+
+std::span<const SpatialHash::Entry> SpatialHash::slot(std::size_t s) const {
+  return {entries_.data() + start_[8 * s], entries_.data() + start_[8 * s + 8]};
+}
+
+std::span<const SpatialHash::Entry> SpatialHash::group(std::size_t s, int lowest) const {
+  const std::size_t g = 8 * s + static_cast<std::size_t>(lowest);
+  return {entries_.data() + start_[g], entries_.data() + start_[g + 1]};
+}
 
 SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
     : triangles_(setup.triangles), vertexPanel_(setup.panelOf), thickness_(setup.collision.clothThickness) {
@@ -74,47 +135,47 @@ SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
   edge = model.springs.structuralEnd > 0 ? edge / model.springs.structuralEnd : thickness_;
   cell_ = std::max(edge, 2.0 * thickness_);
   contacts_.assign(static_cast<size_t>(model.vertexCount()), {});
+  weldRoot_.resize(static_cast<size_t>(model.vertexCount()));
   partners_.assign(static_cast<size_t>(model.vertexCount()), {});
   for (const SeamPair& p : model.seamPairs) {
     partners_[p.a].push_back(p.b);
     partners_[p.b].push_back(p.a);
   }
   for (int i = 0; i < model.springs.structuralEnd; ++i) edges_.push_back({model.springs.a[i], model.springs.b[i]});
-  edgeContacts_.assign(edges_.size(), {});
   inverseMass_.resize(static_cast<size_t>(model.vertexCount()));
   for (int v = 0; v < model.vertexCount(); ++v) inverseMass_[v] = 1.0 / model.mass[v];
   for (int v : setup.pinned) inverseMass_[v] = 0.0;
 }
 
-bool SelfCollision::joined(int a, int b, const SeamWelds& welds) const {
-  if (welds.root(a) == welds.root(b)) return true;
+bool SelfCollision::joined(int a, int b) const {
+  if (weldRoot_[a] == weldRoot_[b]) return true;
   const auto& partners = partners_[a];
   return std::find(partners.begin(), partners.end(), b) != partners.end();
 }
 
-std::int64_t SelfCollision::cellKey(int i, int j, int k) const {
-  // 21 bits per axis: ±1 million cells, far beyond any garment at centimetre cells.
-  const auto pack = [](int c) { return static_cast<std::int64_t>(c + (1 << 20)) & ((1 << 21) - 1); };
-  return (pack(i) << 42) | (pack(j) << 21) | pack(k);
+int SelfCollision::cellOf(double x) const { return static_cast<int>(std::floor(x / cell_)); }
+
+CellBox SelfCollision::cellsCovered(const Vec3& lo, const Vec3& hi) const {
+  return {{cellOf(lo.x()), cellOf(lo.y()), cellOf(lo.z())}, {cellOf(hi.x()), cellOf(hi.y()), cellOf(hi.z())}};
 }
 
 int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
-  const int pushed = resolveVertexTriangle(state, welds, pool);
-  return pushed + resolveEdgeEdge(state, welds, pool);
+  for (int v = 0; v < static_cast<int>(weldRoot_.size()); ++v) weldRoot_[v] = welds.root(v);
+  const int pushed = resolveVertexTriangle(state, pool);
+  return pushed + resolveEdgeEdge(state, pool);
 }
 
-int SelfCollision::resolveVertexTriangle(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
-  const auto cellOf = [&](double x) { return static_cast<int>(std::floor(x / cell_)); };
-  entries_.clear();
+int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
+  // Each triangle is listed in the cells its box grown by the thickness covers; a vertex looks only in its
+  // own cell: a triangle closer than the thickness covers it.
+  cellBoxes_.resize(triangles_.size());
   for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
     const Triangle& tri = triangles_[t];
     Vec3 lo = state.x[tri[0]].cwiseMin(state.x[tri[1]]).cwiseMin(state.x[tri[2]]).array() - thickness_;
     Vec3 hi = state.x[tri[0]].cwiseMax(state.x[tri[1]]).cwiseMax(state.x[tri[2]]).array() + thickness_;
-    for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
-      for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
-        for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) entries_.emplace_back(cellKey(i, j, k), t);
+    cellBoxes_[t] = cellsCovered(lo, hi);
   }
-  std::sort(entries_.begin(), entries_.end());
+  triangleGrid_.build(cellBoxes_);
   const int nv = static_cast<int>(state.x.size());
   // Detection in parallel, one contact list per vertex; the response after, in vertex order, so it is
   // deterministic and every push on a vertex has its reaction on the triangle (momentum is conserved).
@@ -122,19 +183,21 @@ int SelfCollision::resolveVertexTriangle(ClothState& state, const SeamWelds& wel
     for (int v = begin; v < end; ++v) {
       contacts_[v].clear();
       const Vec3& p = state.x[v];
-      const std::int64_t key = cellKey(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()));
-      auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(key, -1));
-      for (; it != entries_.end() && it->first == key; ++it) {
-        const Triangle& tri = triangles_[it->second];
-        if (!mayTouch_[vertexPanel_[v] * panelCount_ + trianglePanel_[it->second]]) continue;
-        if (joined(v, tri[0], welds) || joined(v, tri[1], welds) || joined(v, tri[2], welds)) continue;
+      const std::int64_t key = SpatialHash::key(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()));
+      for (const SpatialHash::Entry& entry : triangleGrid_.slot(triangleGrid_.slotOf(key))) {
+        if (entry.cell != key) continue;
+        const int t = entry.item;
+        const Triangle& tri = triangles_[t];
+        if (!mayTouch_[vertexPanel_[v] * panelCount_ + trianglePanel_[t]]) continue;
+        if (joined(v, tri[0]) || joined(v, tri[1]) || joined(v, tri[2])) continue;
         const Vec3& a = state.x[tri[0]];
         const Vec3& b = state.x[tri[1]];
         const Vec3& c = state.x[tri[2]];
         const Vec3 q = closestOnTriangle(p, a, b, c);
         const double d = (p - q).norm();
-        if (d < thickness_) contacts_[v].push_back(it->second);
+        if (d < thickness_) contacts_[v].push_back(t);
       }
+      std::sort(contacts_[v].begin(), contacts_[v].end());  // the response meets the triangles in ascending order
     }
   });
   int pushed = 0;
@@ -167,90 +230,102 @@ int SelfCollision::resolveVertexTriangle(ClothState& state, const SeamWelds& wel
   return pushed;
 }
 
-int SelfCollision::resolveEdgeEdge(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
-  const auto cellOf = [&](double x) { return static_cast<int>(std::floor(x / cell_)); };
+bool SelfCollision::edgesTooClose(int e, int f, const std::vector<Vec3>& x) const {
+  const auto [a0, a1] = edges_[e];
+  const auto [b0, b1] = edges_[f];
+  if (!mayTouch_[vertexPanel_[a0] * panelCount_ + vertexPanel_[b0]]) return false;
+  if (joined(a0, b0) || joined(a0, b1) || joined(a1, b0) || joined(a1, b1)) return false;
+  const Vec3 &p = x[a0], &q = x[a1];
+  const auto [s, t] = closestSegmentParameters(p, q, x[b0], x[b1]);
+  if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) return false;  // an end: vertex–triangle's case
+  const Vec3 gap = (p + s * (q - p)) - (x[b0] + t * (x[b1] - x[b0]));
+  return gap.squaredNorm() < thickness_ * thickness_;
+}
+
+int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
   const int ne = static_cast<int>(edges_.size());
-  // Each edge is hashed into the cells its box grown by the thickness covers; an edge then looks only in
-  // the cells its own box covers: a closest point within the thickness lies in one of them.
-  edgeEntries_.clear();
+  // Each edge is listed in the cells its box grown by the thickness covers: two edges closer than the
+  // thickness share a cell.
+  cellBoxes_.resize(edges_.size());
   edgeLo_.resize(edges_.size());
   edgeHi_.resize(edges_.size());
+  grownLo_.resize(edges_.size());
+  grownHi_.resize(edges_.size());
   for (int e = 0; e < ne; ++e) {
     const Vec3& p = state.x[edges_[e][0]];
     const Vec3& q = state.x[edges_[e][1]];
     edgeLo_[e] = p.cwiseMin(q);
     edgeHi_[e] = p.cwiseMax(q);
-    const Vec3 lo = edgeLo_[e].array() - thickness_, hi = edgeHi_[e].array() + thickness_;
-    for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
-      for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
-        for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) edgeEntries_.emplace_back(cellKey(i, j, k), e);
+    grownLo_[e] = edgeLo_[e].array() - thickness_;
+    grownHi_[e] = edgeHi_[e].array() + thickness_;
+    cellBoxes_[e] = cellsCovered(grownLo_[e], grownHi_[e]);
   }
-  std::sort(edgeEntries_.begin(), edgeEntries_.end());
-  const double thickness2 = thickness_ * thickness_;
-  // Detection in parallel, each edge listing the later edges it is too close to; the response after, in edge
-  // order, so the result does not depend on the thread count.
-  pool.parallelFor(ne, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e) {
-      std::vector<int>& found = edgeContacts_[e];
-      found.clear();
-      const auto [a0, a1] = edges_[e];
-      const Vec3 &p = state.x[a0], &q = state.x[a1];
-      const Vec3 &lo = edgeLo_[e], &hi = edgeHi_[e];
-      for (int i = cellOf(lo.x()); i <= cellOf(hi.x()); ++i)
-        for (int j = cellOf(lo.y()); j <= cellOf(hi.y()); ++j)
-          for (int k = cellOf(lo.z()); k <= cellOf(hi.z()); ++k) {
-            const std::int64_t key = cellKey(i, j, k);
-            auto it = std::lower_bound(edgeEntries_.begin(), edgeEntries_.end(), std::make_pair(key, e));
-            for (; it != edgeEntries_.end() && it->first == key; ++it) {
-              const int f = it->second;
-              if (f == e) continue;
-              // Boxes apart by more than the thickness: too far. A pair sharing several cells is tested only
-              // in the cell holding the low corner of where their boxes meet.
-              const Vec3 fLo = edgeLo_[f].array() - thickness_, fHi = edgeHi_[f].array() + thickness_;
-              if ((lo.array() > fHi.array()).any() || (fLo.array() > hi.array()).any()) continue;
-              const Vec3 meet = lo.cwiseMax(fLo);
-              if (cellOf(meet.x()) != i || cellOf(meet.y()) != j || cellOf(meet.z()) != k) continue;
-              const auto [b0, b1] = edges_[f];
-              if (!mayTouch_[vertexPanel_[a0] * panelCount_ + vertexPanel_[b0]]) continue;
-              if (joined(a0, b0, welds) || joined(a0, b1, welds) || joined(a1, b0, welds) || joined(a1, b1, welds))
-                continue;
-              const auto [s, t] = closestSegmentParameters(p, q, state.x[b0], state.x[b1]);
-              if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;  // an end: vertex–triangle's case
-              const Vec3 gap = (p + s * (q - p)) - (state.x[b0] + t * (state.x[b1] - state.x[b0]));
-              if (gap.squaredNorm() < thickness2) found.push_back(f);
+  edgeGrid_.build(cellBoxes_);
+  // Detection in parallel over the grid's slots, each chunk of slots listing its pairs; they are sorted after,
+  // and the response meets them in that order, so the result does not depend on the thread count. A pair
+  // sharing several cells is tested only in the first, the low corner of where their grown boxes meet: along
+  // every axis the lowest cell of one of the two boxes, so the union of their groups' axes is all three.
+  const int slots = edgeGrid_.slotCount();
+  chunkContacts_.resize(static_cast<size_t>((slots + WorkerPool::kChunk - 1) / WorkerPool::kChunk));
+  pool.parallelFor(slots, [&](int begin, int end) {
+    std::vector<std::array<int, 2>>& found = chunkContacts_[static_cast<size_t>(begin / WorkerPool::kChunk)];
+    found.clear();
+    std::vector<ListedEdge> listed;
+    for (int s = begin; s < end; ++s) {
+      const std::span<const SpatialHash::Entry> slot = edgeGrid_.slot(static_cast<size_t>(s));
+      if (slot.size() < 2) continue;
+      listed.clear();
+      for (const SpatialHash::Entry& entry : slot) {
+        const int e = entry.item;
+        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e], grownHi_[e], entry.cell, e});
+      }
+      std::array<size_t, 9> group;  // group g of the slot is listed[group[g], group[g + 1])
+      for (int g = 0; g < 8; ++g)
+        group[g] = static_cast<size_t>(edgeGrid_.group(static_cast<size_t>(s), g).data() - slot.data());
+      group[8] = slot.size();
+      for (int g = 0; g < 8; ++g)
+        for (int h = 7 ^ g; h < 8; h = (h + 1) | (7 ^ g)) {  // every group holding the axes g lacks
+          if (h < g) continue;                                // that pair of groups was met the other way round
+          for (size_t i = group[g]; i < group[g + 1]; ++i)
+            for (size_t j = g == h ? i + 1 : group[h]; j < group[h + 1]; ++j) {
+              const bool iFirst = listed[i].edge < listed[j].edge;
+              const ListedEdge& e = listed[iFirst ? i : j];
+              const ListedEdge& f = listed[iFirst ? j : i];
+              if (e.cell != f.cell || boxesApart(e, f)) continue;
+              if (edgesTooClose(e.edge, f.edge, state.x)) found.push_back({e.edge, f.edge});
             }
-          }
-      std::sort(found.begin(), found.end());  // the search starts at edge e in every cell: later edges only
+        }
     }
   });
+  edgeContacts_.clear();
+  for (const auto& found : chunkContacts_) edgeContacts_.insert(edgeContacts_.end(), found.begin(), found.end());
+  std::sort(edgeContacts_.begin(), edgeContacts_.end());
   int pushed = 0;
-  for (int e = 0; e < ne; ++e) {
-    for (int f : edgeContacts_[e]) {
-      const std::array<int, 4> v = {edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]};
-      const auto [s, t] = closestSegmentParameters(state.x[v[0]], state.x[v[1]], state.x[v[2]], state.x[v[3]]);
-      if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;  // an earlier push moved them apart
-      // Closest-point weights: the gap is Σ w_i x_i.
-      const std::array<double, 4> w = {1.0 - s, s, -(1.0 - t), -t};
-      Vec3 gap = Vec3::Zero();
-      for (int i = 0; i < 4; ++i) gap += w[i] * state.x[v[i]];
-      const double d = gap.norm();
-      if (d >= thickness_) continue;
-      // Touching edges have no gap direction: push along their common normal instead.
-      Vec3 dir = d > 1e-9 ? gap : Vec3((state.x[v[1]] - state.x[v[0]]).cross(state.x[v[3]] - state.x[v[2]]));
-      const double length = dir.norm();
-      double weight = 0.0;  // Σ w_i² / m_i: a push λ along dir moves the gap by exactly λ
-      for (int i = 0; i < 4; ++i) weight += w[i] * w[i] * inverseMass_[v[i]];
-      if (!(length > 0.0) || !std::isfinite(length) || !(weight > 0.0)) continue;
-      dir /= length;
-      const double push = (thickness_ - d) / weight;
-      for (int i = 0; i < 4; ++i) state.x[v[i]] += push * w[i] * inverseMass_[v[i]] * dir;
-      Vec3 relative = Vec3::Zero();
-      for (int i = 0; i < 4; ++i) relative += w[i] * state.v[v[i]];
-      const double approach = relative.dot(dir);
-      if (approach < 0.0)
-        for (int i = 0; i < 4; ++i) state.v[v[i]] -= approach / weight * w[i] * inverseMass_[v[i]] * dir;
-      ++pushed;
-    }
+  for (const auto [e, f] : edgeContacts_) {
+    const std::array<int, 4> v = {edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]};
+    const auto [s, t] = closestSegmentParameters(state.x[v[0]], state.x[v[1]], state.x[v[2]], state.x[v[3]]);
+    if (s <= 0.0 || s >= 1.0 || t <= 0.0 || t >= 1.0) continue;  // an earlier push moved them apart
+    // Closest-point weights: the gap is Σ w_i x_i.
+    const std::array<double, 4> w = {1.0 - s, s, -(1.0 - t), -t};
+    Vec3 gap = Vec3::Zero();
+    for (int i = 0; i < 4; ++i) gap += w[i] * state.x[v[i]];
+    const double d = gap.norm();
+    if (d >= thickness_) continue;
+    // Touching edges have no gap direction: push along their common normal instead.
+    Vec3 dir = d > 1e-9 ? gap : Vec3((state.x[v[1]] - state.x[v[0]]).cross(state.x[v[3]] - state.x[v[2]]));
+    const double length = dir.norm();
+    double weight = 0.0;  // Σ w_i² / m_i: a push λ along dir moves the gap by exactly λ
+    for (int i = 0; i < 4; ++i) weight += w[i] * w[i] * inverseMass_[v[i]];
+    if (!(length > 0.0) || !std::isfinite(length) || !(weight > 0.0)) continue;
+    dir /= length;
+    const double push = (thickness_ - d) / weight;
+    for (int i = 0; i < 4; ++i) state.x[v[i]] += push * w[i] * inverseMass_[v[i]] * dir;
+    Vec3 relative = Vec3::Zero();
+    for (int i = 0; i < 4; ++i) relative += w[i] * state.v[v[i]];
+    const double approach = relative.dot(dir);
+    if (approach < 0.0)
+      for (int i = 0; i < 4; ++i) state.v[v[i]] -= approach / weight * w[i] * inverseMass_[v[i]] * dir;
+    ++pushed;
   }
   return pushed;
 }

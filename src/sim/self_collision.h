@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "cloth_model.h"
@@ -26,6 +27,41 @@
 
 namespace seamster::sim {
 
+/// The cells of a uniform grid a box covers: integer coordinates lo ≤ (i, j, k) ≤ hi.
+struct CellBox {
+  std::array<int, 3> lo, hi;
+};
+
+/// The broad phase's uniform grid, stored as a spatial hash (Teschner et al. 2003, "Optimized spatial hashing
+/// for collision detection of deformable objects"): every item is listed in each cell its box covers. The
+/// lists are built by counting sort in time linear in the entries, with no comparison sort. Within a cell the
+/// entries are grouped by the axes along which the cell is the lowest the item's box covers (bit a of the
+/// group for axis a), and ascending by item within a group; a pair query then visits only the groups that
+/// can hold the pair's first shared cell, so no pair is met twice. Cells that hash alike share a slot;
+/// every entry records its cell, so a query skips the others.
+class SpatialHash {
+ public:
+  struct Entry {
+    std::int64_t cell;  ///< the packed cell coordinates (key)
+    int item;
+  };
+  static std::int64_t key(int i, int j, int k);
+  void build(const std::vector<CellBox>& boxes);
+  int slotCount() const { return 1 << bits_; }
+  std::size_t slotOf(std::int64_t key) const;
+  /// Every entry of a slot; entries of several cells may share it.
+  std::span<const Entry> slot(std::size_t s) const;
+  /// The entries of one group of a slot, items ascending.
+  std::span<const Entry> group(std::size_t s, int lowest) const;
+
+ private:
+
+  int bits_ = 0;
+  std::vector<int> start_;  ///< #slots × 8 + 1: group g of slot s is [start_[8s + g], start_[8s + g + 1])
+  std::vector<int> fill_;   ///< #slots × 8, the next free entry of each group while building
+  std::vector<Entry> entries_;
+};
+
 class SelfCollision {
  public:
   SelfCollision(const SimSetup& setup, const ClothModel& model);
@@ -33,11 +69,15 @@ class SelfCollision {
   int resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
 
  private:
-  std::int64_t cellKey(int i, int j, int k) const;
-  int resolveVertexTriangle(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
-  int resolveEdgeEdge(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
+  int cellOf(double x) const;
+  CellBox cellsCovered(const Vec3& lo, const Vec3& hi) const;
+  int resolveVertexTriangle(ClothState& state, WorkerPool& pool);
+  int resolveEdgeEdge(ClothState& state, WorkerPool& pool);
+  /// Edge–edge narrow phase for edges e < f: boxes within the thickness, panels that may touch, nothing joined,
+  /// closest points inside both edges and closer than the thickness.
+  bool edgesTooClose(int e, int f, const std::vector<Vec3>& x) const;
   /// True when two vertices must not be pushed apart: the same point, welded, or sewn to each other.
-  bool joined(int a, int b, const SeamWelds& welds) const;
+  bool joined(int a, int b) const;
 
   std::vector<Triangle> triangles_;
   std::vector<int> trianglePanel_, vertexPanel_;
@@ -45,14 +85,17 @@ class SelfCollision {
   int panelCount_ = 0;
   double thickness_ = 0.0;
   double cell_ = 0.0;
-  std::vector<std::pair<std::int64_t, int>> entries_;      ///< (cell, triangle), sorted
-  std::vector<std::vector<int>> contacts_;                 ///< #V triangles each vertex is too close to
-  std::vector<std::vector<int>> partners_;                 ///< #V the vertices each vertex is sewn to
-  std::vector<std::array<int, 2>> edges_;                  ///< every mesh edge once (the structural springs)
-  std::vector<double> inverseMass_;                        ///< #V, 0 for pinned vertices
-  std::vector<std::pair<std::int64_t, int>> edgeEntries_;  ///< (cell, edge), sorted
-  std::vector<Vec3> edgeLo_, edgeHi_;                      ///< this pass's bounding box of every edge
-  std::vector<std::vector<int>> edgeContacts_;             ///< per edge, the later edges closer than the thickness
+  std::vector<std::vector<int>> partners_;   ///< #V the vertices each vertex is sewn to
+  std::vector<int> weldRoot_;                ///< #V this pass's weld group of every vertex
+  std::vector<std::array<int, 2>> edges_;    ///< every mesh edge once (the structural springs)
+  std::vector<double> inverseMass_;          ///< #V, 0 for pinned vertices
+  std::vector<CellBox> cellBoxes_;           ///< per triangle or edge, the cells its grown box covers
+  SpatialHash triangleGrid_, edgeGrid_;
+  std::vector<std::vector<int>> contacts_;      ///< #V triangles each vertex is too close to
+  std::vector<Vec3> edgeLo_, edgeHi_;           ///< this pass's bounding box of every edge
+  std::vector<Vec3> grownLo_, grownHi_;         ///< the same grown by the thickness
+  std::vector<std::vector<std::array<int, 2>>> chunkContacts_;  ///< per chunk of slots, edge pairs (e < f) too close
+  std::vector<std::array<int, 2>> edgeContacts_;                ///< all of them, in ascending order
 };
 
 }  // namespace seamster::sim
