@@ -99,12 +99,13 @@ void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs
   });
 }
 
-void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const {
+void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool,
+                                      bool filter) const {
   pool.parallelFor(static_cast<int>(p.size()), [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
       Vec3 sum = diagonal_[r] * p[r];
       for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) sum += offDiagonal_[k] * p[column_[k]];
-      out[r] = filtered(r, sum);
+      out[r] = filter ? filtered(r, sum) : sum;
     }
   });
 }
@@ -114,10 +115,22 @@ StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in
   const int nv = in.model.vertexCount();
   WorkerPool& pool = in.pool;
   // Modified preconditioned CG (Baraff & Witkin 1998 §5.3) with the constrained components held at zero.
-  std::fill(dv_.begin(), dv_.end(), Vec3::Zero());
+  // The constrained components of Δv are prescribed (Baraff & Witkin's z): a pinned vertex stops, a resting
+  // contact loses its normal velocity, so it stays on the surface it rests on instead of drifting off it
+  // and being pushed back after the step. CG then solves for the free components only.
   pool.parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
-      r_[v] = filtered(v, rhs_[v]);
+      switch (filterKind_[v]) {
+        case 1: dv_[v] = -filterNormal_[v] * filterNormal_[v].dot(state.v[v]); break;
+        case 2: dv_[v] = -state.v[v]; break;
+        default: dv_[v] = Vec3::Zero();
+      }
+    }
+  });
+  multiply(dv_, q_, pool, false);
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      r_[v] = filtered(v, rhs_[v] - q_[v]);
       c_[v] = filtered(v, preconditioner_[v] * r_[v]);
     }
   });

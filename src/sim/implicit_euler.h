@@ -17,7 +17,7 @@ class ImplicitEulerIntegrator {
 
  private:
   void assemble(const ClothState& state, const StepInputs& in, double h);
-  void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const;
+  void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool, bool filter = true) const;
   Vec3 filtered(int v, const Vec3& value) const;
 
   int maxIterations_;
