@@ -20,10 +20,12 @@ std::uint64_t edgeKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
-double flatArea(const SimSetup& s, const Triangle& t) {
-  const Vec2 e1 = s.flat[t[1]] - s.flat[t[0]], e2 = s.flat[t[2]] - s.flat[t[0]];
+double flatArea(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const Vec2 e1 = b - a, e2 = c - a;
   return 0.5 * std::abs(e1.x() * e2.y() - e1.y() * e2.x());
 }
+
+double flatArea(const SimSetup& s, const Triangle& t) { return flatArea(s.flat[t[0]], s.flat[t[1]], s.flat[t[2]]); }
 
 double criticalDamping(double stiffness, double ma, double mb, double ratio) {
   const double reduced = ma * mb / (ma + mb);
@@ -117,9 +119,10 @@ ClothModel buildClothModel(const SimSetup& s) {
     return it == edgeIndex.end() || edges[it->second].opposite.size() != 1 ? -1 : edges[it->second].opposite[0];
   };
   auto addSewing = [&](int a, int b, double rest, double base) {
-    if (a == b || base <= 0.0) return;
+    if (a == b || base <= 0.0) return false;
     addSpring(a, b, rest, 0.0, 0.0);
     m.sewingBaseStiffness.push_back(base);
+    return true;
   };
   for (const SeamPairing& seam : s.seams) {
     const size_t n = std::min(seam.sideA.size(), seam.sideB.size());
@@ -142,7 +145,16 @@ ClothModel buildClothModel(const SimSetup& s) {
       addSewing(p10, p22, (f[p10] - f[p12]).norm(), base);
       addSewing(p20, p11, (f[p20] - f[p21]).norm(), base);
       addSewing(p20, p12, (f[p20] - f[p22]).norm(), base);
-      addSewing(p10, p20, unfoldedOppositeDistance(f[p10], f[p11], f[p12], f[p20], f[p21], f[p22]), base);
+      const double span = unfoldedOppositeDistance(f[p10], f[p11], f[p12], f[p20], f[p21], f[p22]);
+      const bool added = addSewing(p10, p20, span, base);
+      const double hinge = (f[p12] - f[p11]).norm();
+      const double area = flatArea(f[p10], f[p11], f[p12]) + flatArea(f[p20], f[p21], f[p22]);
+      if (added && span > 0.0 && hinge > 0.0 && area > 0.0) {
+        const Fabric& fabric = s.panelFabrics[s.panelOf[p11]];
+        const double k = bendingStiffness(fabric.bend_stiffness, hinge, area, span);
+        m.flatteningSprings.push_back({sp.size() - 1, {p11, p21, p12, p22}, k,
+                                       criticalDamping(k, m.mass[p10], m.mass[p20], fabric.damping)});
+      }
     }
   }
   for (const auto& group : s.junctions)

@@ -3,6 +3,7 @@
 // the seam pairs that close and weld. Stored as flat arrays (the solver's hot data).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "seamster/sim/sim_setup.h"
@@ -25,12 +26,24 @@ struct SeamPair {
   bool weld;
 };
 
+/// A five-spring method's fifth spring (p10–p20, across the seam edge). While the seam edge is open it is
+/// as stiff as the other sewing springs, to bring the panels together flat and round (§4.4.1); once both
+/// of its edge's pairs are welded the panels are one cloth there, and it is what a bending spring across
+/// that hinge would be. Left at sewing stiffness it held every sewn seam flat with the strength of a
+/// stretch spring, straining tight garments where seams must turn (armholes, shoulders).
+struct FlatteningSpring {
+  int spring;                 ///< index into SpringSet
+  std::array<int, 4> pairs;   ///< p11, p21, p12, p22: the seam edge's two pairs
+  double stiffness, damping;  ///< as a bending spring of the merged hinge
+};
+
 struct ClothModel {
   std::vector<double> mass;          ///< #V kg, a third of each adjacent flat triangle's mass
   std::vector<double> friction;      ///< #V Coulomb coefficient of the vertex's fabric
   SpringSet springs;
   std::vector<double> sewingBaseStiffness;  ///< per sewing spring, N/m at schedule multiple 1
   std::vector<SeamPair> seamPairs;
+  std::vector<FlatteningSpring> flatteningSprings;
   std::vector<std::vector<int>> incident;   ///< #V springs touching each vertex, ascending
   int skippedSewingEdges = 0;        ///< seam edge pairs without a triangle on one side (no five springs)
 

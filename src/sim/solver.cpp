@@ -205,6 +205,9 @@ FramePtr Solver::step() {
   const Vec3 gravity = sewing && !s.setup.sewing.gravityWhileSewing ? Vec3::Zero() : s.setup.gravity;
   const double multiple = s.setup.sewing.schedule.stiffnessAt(sewing ? last.frame : s.setup.sewing.schedule.rampFrames);
   applySewingStiffness(s.model, multiple, s.setup.sewing.dampingRatio);
+  for (const FlatteningSpring& f : s.model.flatteningSprings)
+    if (s.welds.welded(f.pairs[0], f.pairs[1]) && s.welds.welded(f.pairs[2], f.pairs[3]))
+      s.model.springs.params[f.spring] = {s.model.springs.params[f.spring].rest, f.stiffness, f.damping};
 
   // Keep the frame's start so a blow-up can be rolled back and retried with half the step (item 6).
   const ClothState saved = s.state;

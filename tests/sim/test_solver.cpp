@@ -128,7 +128,7 @@ TEST(Determinism, GoldenHashOfAShortSewingRun) {
   SimSetup s = twoPanelSetup(5, 4, 0.03, 0.05);
   s.stop.maxFrames = 10;
   const FramePtr f = Solver(s).run();
-  EXPECT_EQ(positionHash(f->positions), 7218533848543142017ULL) << std::hex << positionHash(f->positions);
+  EXPECT_EQ(positionHash(f->positions), 1399207117399381306ULL) << std::hex << positionHash(f->positions);
 }
 
 }  // namespace
