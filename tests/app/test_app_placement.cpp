@@ -2,7 +2,8 @@
 // into the body is drawn in the warning colour and named in the view and the status line; Sew → Arrange
 // Around Body clears it in one undo step, front panels in front, every vertex off the skin; Shift+drag
 // moves a panel in the view plane and Alt+drag turns it about the body's vertical axis, each drag one undo
-// step; the seams are drawn on the garment and the UV checker alternates across a panel.
+// step; the ten-gore skirt arranges round the body clear of it; the seams are drawn on the garment and the
+// UV checker alternates across a panel.
 #include <Eigen/Geometry>
 
 #include "app_harness.h"
@@ -116,6 +117,37 @@ class PlacementTest : public QObject {
     // Undo gives back the document as it was, the panel inside the body.
     app_->session().undoStack().undo();
     QCOMPARE(app_->session().document(), moved);
+  }
+
+  void tenGoresArrangeAroundTheBodyClearOfIt() {
+    // Ten gores hung round the waist: each gets its own direction around the body, none touches it.
+    QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/scenes/skirt_ten_panel.json"));
+    QVERIFY(waitPlaced());
+    SewingDock& dock = window_->sewingDock();
+    QTRY_VERIFY(dock.arrangeAction()->isEnabled());
+    dock.arrangeAction()->trigger();
+    QVERIFY(waitPlaced());
+    QTRY_COMPARE(window_->view3d().warningText(), QString());
+    const SewingScene& scene = dock.scene();
+    const sim::ColliderPtr body = dock.controller().bodyCollider();
+    double nearest = 1e9;
+    std::vector<Vec3> centre(scene.mesh.panels.size(), Vec3::Zero());
+    for (std::size_t v = 0; v < scene.setup.positions.size(); ++v) {
+      nearest = std::min(nearest, body->sample(scene.setup.positions[v]).distance);
+      centre[static_cast<std::size_t>(scene.mesh.panelOf[v])] += scene.setup.positions[v];
+    }
+    // The gores' middles go round the body: their azimuths cover the circle, none twice within 18°.
+    std::vector<double> azimuth;
+    for (Vec3& c : centre) azimuth.push_back(std::atan2(c.x(), c.z()) * 180.0 / M_PI);
+    std::sort(azimuth.begin(), azimuth.end());
+    double closest = 360.0 + azimuth.front() - azimuth.back();
+    for (std::size_t i = 1; i < azimuth.size(); ++i) closest = std::min(closest, azimuth[i] - azimuth[i - 1]);
+    qInfo("ten gores arranged: nearest vertex %.1f mm off the skin, closest two gore directions %.1f° apart",
+          nearest * 1e3, closest);
+    QVERIFY(nearest > scene.setup.collision.skinOffset);
+    QVERIFY(closest > 18.0);
+    window_->view3d().setView(ViewDirection::Front);
+    QVERIFY(window_->view3d().grabFramebuffer().save(screenshotPath("placement_ten_gores_arranged.png")));
   }
 
   void shiftDragMovesAPanelAndAltDragTurnsIt() {
