@@ -38,6 +38,8 @@ seamster_app_test(test_app_sewing)
 target_link_libraries(test_app_sewing PRIVATE assimp::assimp)  # reads the exported garment's UVs
 seamster_app_test(test_app_body)
 seamster_app_test(test_app_placement)
+# One sewing run of the arranged skirt, minutes under ThreadSanitizer.
+set_tests_properties(test_app_placement PROPERTIES TIMEOUT 600)
 # Loading, measuring and building mannequins take seconds each, more on the shared, loaded machine.
 set_tests_properties(test_app_body PROPERTIES TIMEOUT 300)
 # Three sewing runs of the skirt on a shared, loaded machine take minutes.

@@ -1,9 +1,9 @@
 // Placing the garment around the body in the 3D tab (skirt scene, 25 mm particle distance): a panel moved
 // into the body is drawn in the warning colour and named in the view and the status line; Sew → Arrange
-// Around Body clears it in one undo step, front panels in front, every vertex off the skin; Shift+drag
-// moves a panel in the view plane and Alt+drag turns it about the body's vertical axis, each drag one undo
-// step; the ten-gore skirt arranges round the body clear of it; the seams are drawn on the garment and the
-// UV checker alternates across a panel.
+// Around Body clears it in one undo step, front panels in front, every vertex off the skin, and the
+// arranged skirt sews to settled; the ten-gore skirt arranges round the body clear of it; Shift+drag moves
+// a panel in the view plane and Alt+drag turns it about the body's vertical axis, each drag one undo step;
+// the seams are drawn on the garment and the UV checker alternates across a panel.
 #include <Eigen/Geometry>
 
 #include "app_harness.h"
@@ -148,6 +148,25 @@ class PlacementTest : public QObject {
     QVERIFY(closest > 18.0);
     window_->view3d().setView(ViewDirection::Front);
     QVERIFY(window_->view3d().grabFramebuffer().save(screenshotPath("placement_ten_gores_arranged.png")));
+  }
+
+  void theArrangedSkirtSewsToSettled() {
+    // Arranged placements are a start the solver can sew from (30 mm, as the sewing test).
+    SewingDock& dock = window_->sewingDock();
+    dock.edgeLength().setValue(30.0);
+    QTRY_VERIFY_WITH_TIMEOUT(dock.scene().mesh.vertexCount() < 1000, 5000);
+    QVERIFY(waitReady());
+    dock.arrangeAction()->trigger();
+    QVERIFY(waitPlaced());
+    dock.sewAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(dock.controller().state() == SewingController::State::Finished, 600000);
+    const sim::FramePtr f = dock.controller().latestFrame();
+    qInfo("the arranged skirt: %s after %d frames, largest seam gap %.2f mm", sim::toString(f->status), f->frame,
+          f->measures.seamGapMax * 1e3);
+    QCOMPARE(QString(sim::toString(f->status)), QString("settled"));
+    QVERIFY(f->measures.seamGapMax <= 1e-3);
+    window_->view3d().setView(ViewDirection::Front);
+    QVERIFY(window_->view3d().grabFramebuffer().save(screenshotPath("placement_arranged_sewn.png")));
   }
 
   void shiftDragMovesAPanelAndAltDragTurnsIt() {
