@@ -22,13 +22,13 @@ namespace {
 
 using namespace seamster;
 
-struct Scene {
+struct StoredState {
   sim::SimSetup setup;
   sim::ClothState state;  ///< positions, and velocities over the last frame
 };
 
-Scene skirtAfter150Frames() {
-  Scene s{bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true), {}};
+StoredState skirtAfter150Frames() {
+  StoredState s{bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true), {}};
   s.setup.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::Xpbd);
   s.setup.integrator.substeps = 40;
   s.setup.stop.maxFrames = 150;
@@ -65,8 +65,8 @@ void addSheet(sim::SimSetup& s, int n, double spacing, const Eigen::Isometry3d& 
   s.panelGrain.emplace_back(0.0, 1.0);
 }
 
-Scene twoOverlappingSheets() {
-  Scene s;
+StoredState twoOverlappingSheets() {
+  StoredState s;
   addSheet(s.setup, 40, 0.01, Eigen::Isometry3d::Identity());
   Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
   turned.translate(Vec3(0.0, 1e-3, 0.0)).rotate(Eigen::AngleAxisd(M_PI / 6.0, Vec3::UnitY()));
@@ -78,7 +78,7 @@ Scene twoOverlappingSheets() {
   return s;
 }
 
-void timeResolve(benchmark::State& st, const Scene& scene) {
+void timeResolve(benchmark::State& st, const StoredState& scene) {
   const sim::ClothModel model = sim::buildClothModel(scene.setup);
   sim::SelfCollision collision(scene.setup, model);
   sim::SeamWelds welds(model.vertexCount());
@@ -97,12 +97,12 @@ void timeResolve(benchmark::State& st, const Scene& scene) {
 }
 
 void BM_SelfCollisionTenPanelSkirt(benchmark::State& st) {
-  static const Scene scene = skirtAfter150Frames();
+  static const StoredState scene = skirtAfter150Frames();
   timeResolve(st, scene);
 }
 
 void BM_SelfCollisionTwoOverlappingSheets(benchmark::State& st) {
-  static const Scene scene = twoOverlappingSheets();
+  static const StoredState scene = twoOverlappingSheets();
   timeResolve(st, scene);
 }
 

@@ -58,18 +58,28 @@ std::pair<double, double> closestSegmentParameters(const Vec3& p1, const Vec3& q
   return {s, t};
 }
 
-// An edge's boxes as one grid cell lists them, copied next to each other so the pair loop reads them from
+// An edge as one grid slot lists it: its boxes copied next to the others', so the pair loop reads them from
 // the cache.
 struct ListedEdge {
   Vec3 lo, hi, grownLo, grownHi;  ///< the edge's box, and the same grown by the thickness
   std::int64_t cell;
   int edge;
+  std::array<int, 2> ends;
 };
 
 // The broad phase of edge e before f: e's box farther than the thickness from f's along some axis.
 bool boxesApart(const ListedEdge& e, const ListedEdge& f) {
   return (e.lo.x() > f.grownHi.x()) | (e.lo.y() > f.grownHi.y()) | (e.lo.z() > f.grownHi.z()) |
          (f.grownLo.x() > e.hi.x()) | (f.grownLo.y() > e.hi.y()) | (f.grownLo.z() > e.hi.z());
+}
+
+// Two listed edges surely apart: apart by the test above taken either way round. The two ways differ only
+// by rounding, so this needs no edge order and no branch, and lets through every pair boxesApart lets
+// through; boxesApart then decides the few more it lets through.
+bool apartEitherWay(const ListedEdge& a, const ListedEdge& b) { return boxesApart(a, b) & boxesApart(b, a); }
+
+bool shareAnEnd(const ListedEdge& a, const ListedEdge& b) {
+  return (a.ends[0] == b.ends[0]) | (a.ends[0] == b.ends[1]) | (a.ends[1] == b.ends[0]) | (a.ends[1] == b.ends[1]);
 }
 
 }  // namespace
@@ -271,14 +281,16 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
     std::vector<std::array<int, 2>>& found = chunkContacts_[static_cast<size_t>(begin / WorkerPool::kChunk)];
     found.clear();
     std::vector<ListedEdge> listed;
+    std::vector<size_t> near;
     for (int s = begin; s < end; ++s) {
       const std::span<const SpatialHash::Entry> slot = edgeGrid_.slot(static_cast<size_t>(s));
       if (slot.size() < 2) continue;
       listed.clear();
       for (const SpatialHash::Entry& entry : slot) {
         const int e = entry.item;
-        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e], grownHi_[e], entry.cell, e});
+        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e], grownHi_[e], entry.cell, e, edges_[e]});
       }
+      near.resize(listed.size());
       std::array<size_t, 9> group;  // group g of the slot is listed[group[g], group[g + 1])
       for (int g = 0; g < 8; ++g)
         group[g] = static_cast<size_t>(edgeGrid_.group(static_cast<size_t>(s), g).data() - slot.data());
@@ -286,14 +298,22 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
       for (int g = 0; g < 8; ++g)
         for (int h = 7 ^ g; h < 8; h = (h + 1) | (7 ^ g)) {  // every group holding the axes g lacks
           if (h < g) continue;                                // that pair of groups was met the other way round
-          for (size_t i = group[g]; i < group[g + 1]; ++i)
+          for (size_t i = group[g]; i < group[g + 1]; ++i) {
+            // First, without branching, the pairs that may be near (most are not), then the exact tests.
+            size_t n = 0;
             for (size_t j = g == h ? i + 1 : group[h]; j < group[h + 1]; ++j) {
+              near[n] = j;
+              n += apartEitherWay(listed[i], listed[j]) || shareAnEnd(listed[i], listed[j]) ? 0 : 1;
+            }
+            for (size_t k = 0; k < n; ++k) {
+              const size_t j = near[k];
               const bool iFirst = listed[i].edge < listed[j].edge;
               const ListedEdge& e = listed[iFirst ? i : j];
               const ListedEdge& f = listed[iFirst ? j : i];
-              if (e.cell != f.cell || boxesApart(e, f)) continue;
-              if (edgesTooClose(e.edge, f.edge, state.x)) found.push_back({e.edge, f.edge});
+              if (e.cell == f.cell && !boxesApart(e, f) && edgesTooClose(e.edge, f.edge, state.x))
+                found.push_back({e.edge, f.edge});
             }
+          }
         }
     }
   });
