@@ -1,7 +1,7 @@
 // Issue #6's drape acceptance on patterns nobody in this project wrote: each shared GarmentCode pattern,
 // meshed at 20 mm, sewn with the defaults (implicit Euler, five-spring sewing, the zipper) onto the body it
-// was made for, mean_all.obj. Each must settle with every seam closed (gap ≤ 2 mm) and nothing inside the
-// body. The self-intersection and strain bounds of the issue are not all met yet (docs/performance.md).
+// was made for, mean_all.obj. Each must settle with every seam closed (gap ≤ 2 mm), nothing inside the body
+// and strain p95 ≤ 3 %. The issue's bound on self-intersections is not met yet (docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,6 +51,7 @@ TEST_P(SharedDrape, SettlesOnTheMeanBodyWithEverySeamClosed) {
   EXPECT_EQ(m.openSeamPairs, 0);
   EXPECT_LE(m.seamGapMax, 2e-3);
   EXPECT_EQ(m.penetratingVertices, 0) << "deepest " << m.penetrationMax;
+  EXPECT_LE(m.strainP95, 0.03);
   for (const Vec3& p : f->positions) ASSERT_TRUE(p.allFinite());
 }
 
