@@ -135,6 +135,8 @@ class SewingTest : public QObject {
     QVERIFY(dock.edgeLength().isEnabled() && dock.method().isEnabled() && dock.fabric().isEnabled());
     dock.sewAction()->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(c.latestFrame()->frame >= 2, kRunTimeoutMs);
+    QTRY_VERIFY(!dock.edgeLength().isEnabled());  // once the dock has seen the run start
+    QCOMPARE(c.state(), SewingController::State::Running);
     for (QWidget* control : std::initializer_list<QWidget*>{&dock.edgeLength(), &dock.method(), &dock.sewingMethod(),
                                                             &dock.rampFrames(), &dock.fabric()})
       QVERIFY2(!control->isEnabled(), "a solver parameter can be changed during a run");
