@@ -243,6 +243,8 @@ std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSet
     s.part = BodyPart::Torso;
     if (anyOf(name, {"wb", "waistband", "belt"}))
       s.hang = PanelHang::AboveWaist;
+    else if (anyOf(name, {"hood"}))
+      s.hang = PanelHang::AboveNeck;
     else if (lowerGarment || kind == "leg" || anyOf(name, {"skirt", "shorts"}))
       s.hang = PanelHang::FromWaist;
     else
@@ -315,8 +317,10 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
   const int np = static_cast<int>(doc.panels.size());
   std::vector<PanelFrame> frames;
   // Panels hung side by side: the same cylinder, hung the same way. Their summed widths say whether they fit.
-  const auto group = [&](int p) { return 4 * static_cast<int>(slots[p].part) + static_cast<int>(slots[p].hang); };
-  std::array<double, 20> wrapped{};
+  constexpr int kHangs = static_cast<int>(PanelHang::AboveNeck) + 1;
+  const auto group = [&](int p) { return kHangs * static_cast<int>(slots[p].part) + static_cast<int>(slots[p].hang); };
+  constexpr int kGroups = 5 * kHangs;  // five body parts
+  std::array<double, kGroups> wrapped{};
   for (int p = 0; p < np; ++p) {
     frames.push_back(panelFrame(setup, doc.panels[p], p, cylinders[slots[p].part]));
     if (!frames.back().empty()) wrapped[group(p)] += frames.back().hi - frames.back().lo;
@@ -331,8 +335,8 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
   // disc, keep the cylinder with every second panel one layer gap further out, so coincident layers need not
   // pass through each other to close their seams.
   std::vector<double> layer(static_cast<size_t>(np), 0.0), coneSine(static_cast<size_t>(np), 0.0);
-  for (int g = 0; g < 20; ++g) {
-    const BodyPart part = static_cast<BodyPart>(g / 4);
+  for (int g = 0; g < kGroups; ++g) {
+    const BodyPart part = static_cast<BodyPart>(g / kHangs);
     const double r = cylinders[part].radius + options.offset, circumference = 2.0 * kPi * r;
     if (!(wrapped[g] > circumference)) continue;
     std::vector<std::pair<double, int>> round;  // (azimuth in [0, 2π), panel)
@@ -360,7 +364,7 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
       }
       return true;
     };
-    const bool cone = part == BodyPart::Torso && static_cast<PanelHang>(g % 4) == PanelHang::FromWaist && fits(1.0);
+    const bool cone = part == BodyPart::Torso && static_cast<PanelHang>(g % kHangs) == PanelHang::FromWaist && fits(1.0);
     double sine = 1.0;
     if (cone) {
       double lo = 0.0;  // the steepest fitting cone, by bisection: fits(lo) fails, fits(sine) holds
@@ -402,6 +406,7 @@ void arrangePanels(SimSetup& setup, const PatternDocument& doc, const Arrangemen
       case PanelHang::FromShoulder: topDown = 0.0; break;  // the cylinders' origins
       case PanelHang::FromWaist: topDown = slot.part == BodyPart::Torso ? cylinders.waistDown : 0.0; break;
       case PanelHang::AboveWaist: topDown = cylinders.waistDown - (f.top - f.bottom); break;
+      case PanelHang::AboveNeck: topDown = -(f.top - f.bottom); break;  // its lower edge at the neck base
     }
     const double reference = referenceOf(p), sine = coneSine[p];
     const double cosine = std::sqrt(std::max(0.0, 1.0 - sine * sine));

@@ -181,6 +181,40 @@ TEST(Arrangement, NamesPutSleevesOnTheArmsAndHalvesBesideTheCentreLine) {
   EXPECT_NEAR(skirtHigh, m->measured.landmarks.waistHeight, 1e-9);
 }
 
+TEST(Arrangement, AHoodStandsUpFromTheNeckBase) {
+  const Mannequin* m = mannequin();
+  if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  PatternDocument doc;
+  doc.metadata.title = "test hoody";
+  doc.fabrics.push_back(defaultFabric());
+  for (const char* name : {"left_ftorso", "left_hood", "right_hood"}) doc.panels.push_back(rectangle(name, 200.0, 300.0));
+  MeshOptions meshOptions;
+  meshOptions.edgeLength_mm = 30.0;
+  SimSetup s = makeGarmentSetup(doc, meshPattern(doc, meshOptions));
+  const std::vector<PanelSlot> slots = choosePanelSlots(doc, s, m->cylinders);
+  ASSERT_EQ(slots.size(), 3U);
+  EXPECT_EQ(slots[0].hang, PanelHang::FromNeck);
+  EXPECT_EQ(slots[1].hang, PanelHang::AboveNeck);
+  EXPECT_EQ(slots[2].hang, PanelHang::AboveNeck);
+  arrangePanels(s, doc, m->cylinders, ArrangeOptions{});
+  // Measured along the torso axis from the neck base (positive = down): the bodice hangs below it, each
+  // hood half rises 300 mm above it, one on each side of the head.
+  const ArrangementCylinder& torso = m->cylinders[BodyPart::Torso];
+  std::array<double, 3> highest{1e9, 1e9, 1e9}, lowest{-1e9, -1e9, -1e9};
+  for (int v = 0; v < s.vertexCount(); ++v) {
+    const double down = (s.positions[v] - torso.origin).dot(torso.axis);
+    highest[s.panelOf[v]] = std::min(highest[s.panelOf[v]], down);
+    lowest[s.panelOf[v]] = std::max(lowest[s.panelOf[v]], down);
+  }
+  EXPECT_NEAR(highest[0], 0.0, 1e-9);
+  for (int p : {1, 2}) {
+    EXPECT_NEAR(lowest[p], 0.0, 1e-9) << doc.panels[p].name;
+    EXPECT_NEAR(highest[p], -0.3, 1e-9) << doc.panels[p].name;
+  }
+  EXPECT_GT((panelCentroid(s, 1) - torso.origin).dot(torso.side), 0.05);
+  EXPECT_LT((panelCentroid(s, 2) - torso.origin).dot(torso.side), -0.05);
+}
+
 // Two 800 mm wide panels, too wide together for the torso cylinder (about 1300 mm round), hung as `title` says.
 SimSetup twoWidePanels(const Mannequin& m, const std::string& title, Diagnostics& diag, PatternDocument& doc) {
   doc.metadata.title = title;

@@ -54,7 +54,8 @@ std::optional<ArrangementCylinders> arrangementCylinders(const TriMesh& body, co
 
 /// Where a panel goes: the body part, the azimuth its vertical centre line (or, for a half panel, its
 /// centre-front or centre-back edge) faces, and how it hangs.
-enum class PanelHang { FromNeck, FromWaist, AboveWaist, FromShoulder };
+/// AboveNeck: a hood, standing up from the neck base round the head.
+enum class PanelHang { FromNeck, FromWaist, AboveWaist, FromShoulder, AboveNeck };
 struct PanelSlot {
   BodyPart part = BodyPart::Torso;
   double azimuth = 0.0;
@@ -65,7 +66,7 @@ struct PanelSlot {
 
 /// The rule of docs/solver.md: body part and side from the panel's name and metadata (sleeve/arm → arm,
 /// pant/trouser/leg → leg, front/back/left/right), how it hangs from the garment kind (skirt, trousers,
-/// waistband), and otherwise the direction the document already places it in; unplaced, unnamed torso
+/// waistband, hood), and otherwise the direction the document already places it in; unplaced, unnamed torso
 /// panels are spread evenly around the torso in document order.
 std::vector<PanelSlot> choosePanelSlots(const PatternDocument& doc, const SimSetup& setup,
                                         const ArrangementCylinders& cylinders);
