@@ -7,12 +7,6 @@ namespace {
 
 // A vertex within this distance (m) beyond the offset surface counts as resting on it for the next step.
 constexpr double kContactSlack = 1e-4;
-// A resting contact the integrator had to hold against its collider (it withheld a normal velocity into
-// it) stays a contact up to this far off the offset surface, and is put back on it. Without this margin a
-// vertex sliding over a curved body lifts off by a hair, is free for one step, is pulled through the offset
-// surface by the cloth's tension and pushed out again: a tight garment then trembles by about a millimetre
-// a frame and never settles (measured on the GarmentCode t-shirt, docs/solver.md).
-constexpr double kContactKeep = 3e-3;
 
 }  // namespace
 
@@ -22,21 +16,18 @@ void respondToColliders(ClothState& state, const ClothModel& model, const std::v
                         ContactSet& contacts, WorkerPool& pool) {
   pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
-      const bool held = contacts.touching[v] && filterPressed && (*filterPressed)[v] > 0.0;
       contacts.touching[v] = 0;
       contacts.pressed[v] = filterPressed ? (*filterPressed)[v] : 0.0;
       if (pinned[v] || !nearColliders[v]) continue;
       for (const ColliderPtr& c : colliders) {
         const SurfaceSample s = c->sample(state.x[v]);
-        if (s.distance >= offset + (held ? kContactKeep : kContactSlack)) continue;
+        if (s.distance >= offset + kContactSlack) continue;
         contacts.touching[v] = 1;
         contacts.normal[v] = s.normal;
         double removed = contacts.pressed[v];
         if (s.distance < offset) {
           state.x[v] += (offset - s.distance) * s.normal;
           removed += (offset - s.distance) / h;
-        } else if (held) {
-          state.x[v] -= (s.distance - offset) * s.normal;  // back onto the surface it is pressed against
         }
         Vec3& vel = state.v[v];
         const double vn = vel.dot(s.normal);

@@ -26,6 +26,8 @@ constexpr double kBlowUpStretch = 10.0;
 constexpr int kMinDrapingFrames = 3;
 // The thesis's sewing efficiency threshold: mean seam gap below 4 % of its start (§4.6.3).
 constexpr double kEfficiencyFraction = 0.04;
+// Simulated time between two cloth–cloth proximity passes, s (see SolverState::timeStep).
+constexpr double kProximityInterval = 1.0 / 60.0;
 
 void validate(const SimSetup& s) {
   const int nv = s.vertexCount();
@@ -108,10 +110,12 @@ class SolverState {
     return true;
   }
 
-  // One time step of length h: integrate, collide, snap and weld seams. Cloth–cloth proximity runs once a
-  // frame, after its last step: cloth moves well under the layer thickness in a frame, and the spatial hash
-  // is the dearest part of a step (measured: docs/performance.md).
-  void timeStep(double h, const Vec3& gravity, bool lastOfFrame) {
+  // One time step of length h: integrate, collide, snap and weld seams. Cloth–cloth proximity runs after
+  // every 1/60 s of simulated time (every step at implicit Euler's default two a frame, every tenth of
+  // XPBD's twenty substeps): cloth in a drape moves a few millimetres in that time, about the layer
+  // thickness, and the spatial hash is the dearest part of a step. Once a frame let the flare skirt's
+  // front and back pass through each other where they flare at the side seams (docs/performance.md).
+  void timeStep(double h, const Vec3& gravity, bool proximityPass) {
     const StepInputs in{model, pinned, contacts, gravity, setup.integrator.airDrag, pool};
     const std::vector<double>* filterPressed = nullptr;
     if (implicit) {
@@ -120,7 +124,7 @@ class SolverState {
     } else {
       xpbd->step(state, in, h);
     }
-    if (setup.collision.selfCollision && lastOfFrame) selfCollision.resolve(state, welds, pool);
+    if (setup.collision.selfCollision && proximityPass) selfCollision.resolve(state, welds, pool);
     respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed,
                        nearColliders, contacts, pool);
     welds.holdZipped(model.seamPairs, state, model.mass, pinned);
@@ -221,8 +225,9 @@ FramePtr Solver::step() {
     long efficiency = next->sewingEfficiencySteps;
     nearColliderMask(s.state, s.setup.colliders, s.setup.collision.skinOffset, s.setup.integrator.frameTime,
                      s.nearColliders, s.pool);
+    const int proximityEvery = std::max(1, static_cast<int>(kProximityInterval / h + 1e-9));
     for (int k = 0; k < s.substeps; ++k) {
-      s.timeStep(h, gravity, k + 1 == s.substeps);
+      s.timeStep(h, gravity, (k + 1) % proximityEvery == 0 || k + 1 == s.substeps);
       ++steps;
       if (efficiency < 0 && s.meanGap() < kEfficiencyFraction * s.startGap) efficiency = steps;
     }
