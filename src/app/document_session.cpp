@@ -63,6 +63,7 @@ void DocumentSession::newDocument() {
   replaceDocument(PatternDocument{});
   undo_.setClean();
   emit fileChanged();
+  emit documentReplaced();
 }
 
 Diagnostics DocumentSession::open(const QString& path) {
@@ -73,6 +74,7 @@ Diagnostics DocumentSession::open(const QString& path) {
   replaceDocument(*load.document);
   undo_.setClean();
   emit fileChanged();
+  emit documentReplaced();
   emit message(tr("Opened %1").arg(filePath_), false);
   return load.diagnostics;
 }
@@ -113,6 +115,7 @@ void DocumentSession::restore(const PatternDocument& doc, const QString& sourceP
   if (!(doc == onDisk)) undo_.push(new EditCommand(*this, onDisk, doc, tr("Restore unsaved work"), 0));
   autosave();
   emit fileChanged();
+  emit documentReplaced();
 }
 
 void DocumentSession::autosave() {

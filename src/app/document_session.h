@@ -57,6 +57,7 @@ class DocumentSession : public QObject {
  signals:
   void documentChanged();
   void fileChanged();  ///< the file path or the clean state changed (title, recent files)
+  void documentReplaced();  ///< another document: a new one, one opened or one restored (not an edit)
   void message(const QString& text, bool isError);
 
  private:

@@ -109,15 +109,17 @@ SewingDock::SewingDock(DocumentSession& session, GarmentView3D& view, QWidget* p
     controller_->reset();
   });
   connect(stop_, &QAction::triggered, controller_, &SewingController::stop);
-  arrange_->setToolTip(tr("Place every panel around the body on its arrangement cylinder (thesis §3.5); one undo step"));
+  arrange_->setToolTip(
+      tr("Place every panel at its slot around the body (arrangement cylinders, thesis §3.5), clear of the skin; "
+         "one undo step"));
   connect(arrange_, &QAction::triggered, this, &SewingDock::arrange);
   keep_->setShortcut(QKeySequence(tr("Ctrl+K")));
   keep_->setToolTip(tr("Keep the garment as sewn as the document's draped state, for export"));
   connect(keep_, &QAction::triggered, this, &SewingDock::keepDraped);
   connect(&view_, &GarmentView3D::panelMoved, this, &SewingDock::movePanel);
   // Another document: a draped state kept for the last one no longer belongs.
-  connect(&session_, &DocumentSession::fileChanged, this, [this] {
-    if (!draped_ || session_.filePath() == drapedFile_) return;
+  connect(&session_, &DocumentSession::documentReplaced, this, [this] {
+    if (!draped_) return;
     draped_.reset();
     drapedLabel_->setText(tr("Draped state: none kept"));
     emit drapedChanged();
@@ -307,7 +309,6 @@ void SewingDock::keepDraped() {
                     s == SewingController::State::Stopped;
   if (!held || !f || f->positions.size() != scene_.mesh.points.size()) return;
   draped_ = DrapedGarment{scene_.mesh, f->positions, f->frame, f->status};
-  drapedFile_ = session_.filePath();
   drapedLabel_->setText(tr("Draped state: frame %1, %2, %3 vertices")
                             .arg(f->frame)
                             .arg(QString::fromLatin1(sim::toString(f->status)))

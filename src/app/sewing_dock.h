@@ -100,7 +100,6 @@ class SewingDock : public QDockWidget {
   QString chosenName_;
   std::shared_ptr<const TriMesh> shownBody_;
   std::optional<DrapedGarment> draped_;
-  QString drapedFile_;  // the document file the draped state was kept for
   QString startWarning_;
   bool warningPending_ = false;  // a new garment was loaded: check it once it is ready
 };

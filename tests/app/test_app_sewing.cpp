@@ -257,13 +257,18 @@ class SewingTest : public QObject {
     QCOMPARE(QFileInfo(plain).size(), 0);
     QVERIFY(window_->statusBar()->currentMessage().contains("Could not export"));
     QVERIFY(window_->logDock().text().contains("Could not export"));
-    if (geteuid() == 0) return;  // root writes into read-only folders
-    QVERIFY(QDir(app_->filePath("")).mkdir("locked"));
-    const QString locked = app_->filePath("locked");
-    QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
-    QVERIFY(!window_->exportGarment(locked + "/skirt.glb").isEmpty());
-    QVERIFY(QDir(locked).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty());
-    QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    if (geteuid() != 0) {  // root writes into read-only folders
+      QVERIFY(QDir(app_->filePath("")).mkdir("locked"));
+      const QString locked = app_->filePath("locked");
+      QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::ExeOwner);
+      QVERIFY(!window_->exportGarment(locked + "/skirt.glb").isEmpty());
+      QVERIFY(QDir(locked).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty());
+      QFile::setPermissions(locked, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    }
+    // Another document drops the draped state.
+    QVERIFY(window_->openFile(SEAMSTER_PATTERNS "/rectangle_pair.json"));
+    QVERIFY(!dock.draped());
+    QVERIFY(!window_->exportGarmentAction()->isEnabled());
   }
 
   std::unique_ptr<AppWindow> app_;
