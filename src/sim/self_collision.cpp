@@ -58,25 +58,22 @@ std::pair<double, double> closestSegmentParameters(const Vec3& p1, const Vec3& q
   return {s, t};
 }
 
-// An edge as one grid slot lists it: its boxes copied next to the others', so the pair loop reads them from
-// the cache.
+// An edge as one grid slot lists it, copied next to the others so the pair loop reads them from the cache:
+// its box, and its grown box widened by the rounding margin of the pass (see apartBothWays).
 struct ListedEdge {
-  Vec3 lo, hi, grownLo, grownHi;  ///< the edge's box, and the same grown by the thickness
+  Vec3 lo, hi, wideLo, wideHi;
   std::int64_t cell;
   int edge;
   std::array<int, 2> ends;
 };
 
-// The broad phase of edge e before f: e's box farther than the thickness from f's along some axis.
-bool boxesApart(const ListedEdge& e, const ListedEdge& f) {
-  return (e.lo.x() > f.grownHi.x()) | (e.lo.y() > f.grownHi.y()) | (e.lo.z() > f.grownHi.z()) |
-         (f.grownLo.x() > e.hi.x()) | (f.grownLo.y() > e.hi.y()) | (f.grownLo.z() > e.hi.z());
+// Edges i and j surely apart: i's box misses j's grown box widened by a margin several times any rounding
+// error of the ordered box test. Then the ordered test finds them apart whichever of the two comes first,
+// so this needs no edge order, and it passes every pair that test passes. No branch: most pairs are apart.
+bool apartBothWays(const ListedEdge& i, const ListedEdge& j) {
+  return (i.lo.x() > j.wideHi.x()) | (i.lo.y() > j.wideHi.y()) | (i.lo.z() > j.wideHi.z()) |
+         (j.wideLo.x() > i.hi.x()) | (j.wideLo.y() > i.hi.y()) | (j.wideLo.z() > i.hi.z());
 }
-
-// Two listed edges surely apart: apart by the test above taken either way round. The two ways differ only
-// by rounding, so this needs no edge order and no branch, and lets through every pair boxesApart lets
-// through; boxesApart then decides the few more it lets through.
-bool apartEitherWay(const ListedEdge& a, const ListedEdge& b) { return boxesApart(a, b) & boxesApart(b, a); }
 
 bool shareAnEnd(const ListedEdge& a, const ListedEdge& b) {
   return (a.ends[0] == b.ends[0]) | (a.ends[0] == b.ends[1]) | (a.ends[1] == b.ends[0]) | (a.ends[1] == b.ends[1]);
@@ -240,6 +237,10 @@ int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
   return pushed;
 }
 
+bool SelfCollision::edgeBoxesApart(int e, int f) const {
+  return (edgeLo_[e].array() > grownHi_[f].array()).any() || (grownLo_[f].array() > edgeHi_[e].array()).any();
+}
+
 bool SelfCollision::edgesTooClose(int e, int f, const std::vector<Vec3>& x) const {
   const auto [a0, a1] = edges_[e];
   const auto [b0, b1] = edges_[f];
@@ -277,6 +278,11 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
   // every axis the lowest cell of one of the two boxes, so the union of their groups' axes is all three.
   const int slots = edgeGrid_.slotCount();
   chunkContacts_.resize(static_cast<size_t>((slots + WorkerPool::kChunk - 1) / WorkerPool::kChunk));
+  // The margin of apartBothWays: each rounding in the box test errs by at most 2⁻⁵² of the largest coordinate
+  // M (plus the thickness); 10⁻¹² M + 1 nm exceeds three of them for any M.
+  double largest = thickness_;
+  for (const Vec3& p : state.x) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  const double margin = 1e-9 + 1e-12 * largest;
   pool.parallelFor(slots, [&](int begin, int end) {
     std::vector<std::array<int, 2>>& found = chunkContacts_[static_cast<size_t>(begin / WorkerPool::kChunk)];
     found.clear();
@@ -288,7 +294,8 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
       listed.clear();
       for (const SpatialHash::Entry& entry : slot) {
         const int e = entry.item;
-        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e], grownHi_[e], entry.cell, e, edges_[e]});
+        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e].array() - margin, grownHi_[e].array() + margin,
+                          entry.cell, e, edges_[e]});
       }
       near.resize(listed.size());
       std::array<size_t, 9> group;  // group g of the slot is listed[group[g], group[g + 1])
@@ -303,15 +310,13 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
             size_t n = 0;
             for (size_t j = g == h ? i + 1 : group[h]; j < group[h + 1]; ++j) {
               near[n] = j;
-              n += apartEitherWay(listed[i], listed[j]) || shareAnEnd(listed[i], listed[j]) ? 0 : 1;
+              n += (apartBothWays(listed[i], listed[j]) | shareAnEnd(listed[i], listed[j])) ? 0 : 1;
             }
             for (size_t k = 0; k < n; ++k) {
               const size_t j = near[k];
-              const bool iFirst = listed[i].edge < listed[j].edge;
-              const ListedEdge& e = listed[iFirst ? i : j];
-              const ListedEdge& f = listed[iFirst ? j : i];
-              if (e.cell == f.cell && !boxesApart(e, f) && edgesTooClose(e.edge, f.edge, state.x))
-                found.push_back({e.edge, f.edge});
+              const int e = std::min(listed[i].edge, listed[j].edge), f = std::max(listed[i].edge, listed[j].edge);
+              if (listed[i].cell == listed[j].cell && !edgeBoxesApart(e, f) && edgesTooClose(e, f, state.x))
+                found.push_back({e, f});
             }
           }
         }

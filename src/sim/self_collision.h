@@ -14,6 +14,12 @@
 // inverse masses, so the points at the closest parameters end one thickness apart and momentum is
 // conserved. Closest points at an edge's end are a vertex near an edge, which vertex–triangle proximity
 // already resolves. Edges sharing a vertex, a weld or a seam partner are never pushed apart.
+//
+// The broad phase runs once a frame on every vertex, triangle and edge, so its cost is the cost of
+// self-collision (docs/performance.md, "Self-collision broad phase"): the grid is built by counting sort,
+// edge pairs are met once per grid cell rather than searched for from each edge, and the exact tests run
+// only on pairs a branch-free test cannot rule out. The contacts found, and the order they are answered in,
+// are those of a plain search: results are the same to the bit for any thread count.
 #pragma once
 
 #include <array>
@@ -73,8 +79,10 @@ class SelfCollision {
   CellBox cellsCovered(const Vec3& lo, const Vec3& hi) const;
   int resolveVertexTriangle(ClothState& state, WorkerPool& pool);
   int resolveEdgeEdge(ClothState& state, WorkerPool& pool);
-  /// Edge–edge narrow phase for edges e < f: boxes within the thickness, panels that may touch, nothing joined,
-  /// closest points inside both edges and closer than the thickness.
+  /// Edge e's box farther than the thickness from edge f's along some axis: the broad phase's test.
+  bool edgeBoxesApart(int e, int f) const;
+  /// Edge–edge narrow phase for edges e < f whose boxes are within the thickness: panels that may touch,
+  /// nothing joined, closest points inside both edges and closer than the thickness.
   bool edgesTooClose(int e, int f, const std::vector<Vec3>& x) const;
   /// True when two vertices must not be pushed apart: the same point, welded, or sewn to each other.
   bool joined(int a, int b) const;

@@ -1,7 +1,8 @@
 // Cloth–cloth edge–edge proximity with known answers: two triangles whose edges cross a millimetre apart
 // (every vertex far from the other triangle, so only the edge test can see them) are pushed apart to the
-// cloth thickness with their centre of mass kept; edges farther apart than the thickness, or edges whose
-// ends are to be sewn together, do not move; and two crossing layers give the same bits on any thread count.
+// cloth thickness with their centre of mass kept, wherever they lie in the broad phase's grid; edges farther
+// apart than the thickness, or edges whose ends are to be sewn together, do not move; and two crossing
+// layers give the same bits on any thread count.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -34,6 +35,7 @@ SimSetup crossingEdges(double gap, double sA = 0.5, double sB = 0.5, double scal
   s.panelGrain = {Vec2(0, 1), Vec2(0, 1)};
   s.gravity = Vec3::Zero();
   s.stop.maxFrames = 1;
+  s.integrator.substeps = 1;  // one step, so one proximity pass and nothing moving the cloth after it
   return s;
 }
 
@@ -81,6 +83,20 @@ TEST(EdgeEdgeProximity, CrossingEdgesArePushedApartToTheThickness) {
   EXPECT_NEAR(x[4].y(), 1.5e-3, 1e-12);
   EXPECT_EQ(x[2], s.positions[2]);  // the far corners are not part of the contact
   EXPECT_EQ(x[5], s.positions[5]);
+}
+
+TEST(EdgeEdgeProximity, CrossingEdgesAnywhereInTheGridArePushedApartToTheThickness) {
+  // The same crossing moved to negative and positive grid cells far from the origin, where the edges' boxes
+  // straddle several cells: the pair is still found, and pushed apart once, by half the missing millimetre.
+  for (const Vec3& shift : {Vec3(-3.71, -0.052, 12.05), Vec3(7.3, 2.049, -0.301)}) {
+    SimSetup s = crossingEdges(1e-3);
+    for (Vec3& p : s.positions) p += shift;
+    const FramePtr f = Solver(s).run();
+    const auto& x = f->positions;
+    EXPECT_GE(segmentDistance(x[0], x[1], x[3], x[4]), s.collision.clothThickness * (1.0 - 1e-9));
+    EXPECT_NEAR(x[0].y() - shift.y(), -0.5e-3, 1e-9);
+    EXPECT_NEAR(x[3].y() - shift.y(), 1.5e-3, 1e-9);
+  }
 }
 
 TEST(EdgeEdgeProximity, AnOffCentreCrossingOfUnequalMassesKeepsTheCentreOfMass) {
