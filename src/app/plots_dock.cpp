@@ -50,7 +50,9 @@ PlotsDock::Chart PlotsDock::makeChart(const QString& title, const QString& unit,
   chart->setTitle(title);
   chart->setMargins(QMargins(2, 2, 2, 2));
   chart->legend()->setVisible(names.size() > 1);
-  chart->legend()->setAlignment(Qt::AlignTop);
+  // Beside the plot, not above it: docked, the charts are wide and low, and a legend on top left the
+  // axes too little height for their labels (Qt Charts elided them to "...").
+  chart->legend()->setAlignment(Qt::AlignRight);
   auto* x = new QValueAxis;
   x->setTitleText(tr("frame"));
   x->setLabelFormat("%d");
@@ -144,16 +146,25 @@ void PlotsDock::refresh() {
   for (Chart& c : charts_) {
     QChart* chart = c.view->chart();
     if (xEnd != xEnd_) chart->axes(Qt::Horizontal).front()->setRange(0, xEnd);
-    double yStart = 0.0, yEnd = 0.0;
+    double yStart = 0.0, yEnd = 0.0, logBase = 10.0;
     if (c.scale == Scale::Log) {
-      yStart = std::pow(10.0, std::floor(std::log10(c.yMin)));
-      yEnd = std::pow(10.0, std::ceil(std::log10(c.yMax * 1.05)));
+      // A label per decade crowds a docked chart past four decades (Qt elides them all to "..."): then
+      // one every hundredfold, the range widened to whole steps of it.
+      const double low = std::floor(std::log10(c.yMin)), high = std::ceil(std::log10(c.yMax * 1.05));
+      const double step = high - low > 4.0 ? 2.0 : 1.0;
+      logBase = std::pow(10.0, step);
+      yStart = std::pow(10.0, step * std::floor(low / step));
+      yEnd = std::pow(10.0, step * std::ceil(high / step));
     } else if (c.scale == Scale::Linear) {
       yEnd = roundUp(1.05 * c.yMax);
     } else {
       continue;  // percent: 0 to 100 always
     }
-    if (yStart != c.yStart || yEnd != c.yEnd) chart->axes(Qt::Vertical).front()->setRange(yStart, yEnd);
+    if (yStart != c.yStart || yEnd != c.yEnd) {
+      QAbstractAxis* axis = chart->axes(Qt::Vertical).front();
+      if (auto* log = qobject_cast<QLogValueAxis*>(axis)) log->setBase(c.scale == Scale::Log ? logBase : 10.0);
+      axis->setRange(yStart, yEnd);
+    }
     c.yStart = yStart;
     c.yEnd = yEnd;
   }
