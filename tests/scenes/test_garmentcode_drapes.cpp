@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "seamster/body/distance_field.h"
@@ -36,6 +37,8 @@ struct Drape {
   const char* file;
   bool settles;  ///< also settled, with at most 20 self-intersecting triangle pairs
 };
+
+void PrintTo(const Drape& drape, std::ostream* out) { *out << drape.file; }  // names it in gtest's output
 
 class SharedDrape : public ::testing::TestWithParam<Drape> {};
 
