@@ -114,7 +114,7 @@ StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in
   assemble(state, in, h);
   const int nv = in.model.vertexCount();
   WorkerPool& pool = in.pool;
-  // Modified preconditioned CG (Baraff & Witkin 1998 §5.3) with the constrained components held at zero.
+  // Modified preconditioned CG (Baraff & Witkin 1998 §5.3): the search never changes a constrained component.
   // The constrained components of Δv are prescribed (Baraff & Witkin's z): a pinned vertex stops, a resting
   // contact loses its normal velocity, so it stays on the surface it rests on instead of drifting off it
   // and being pushed back after the step. CG then solves for the free components only.
