@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 
 #include "seamster/body/distance_field.h"
@@ -64,6 +65,21 @@ Panel rectangle(const std::string& name, double w, double h) {
   const Vec2 a(-0.5 * w, 0.0), b(0.5 * w, 0.0), c(0.5 * w, h), d(-0.5 * w, h);
   p.outline = {Bezier{{a, b}}, Bezier{{b, c}}, Bezier{{c, d}}, Bezier{{d, a}}};
   return p;
+}
+
+// A document titled `title` of w × h mm rectangles with these names, in cotton shirting.
+PatternDocument namedRectangles(const std::string& title, std::initializer_list<const char*> names, double w, double h) {
+  PatternDocument doc;
+  doc.metadata.title = title;
+  doc.fabrics.push_back(defaultFabric());
+  for (const char* name : names) doc.panels.push_back(rectangle(name, w, h));
+  return doc;
+}
+
+SimSetup meshedSetup(const PatternDocument& doc, double edge_mm) {
+  MeshOptions meshOptions;
+  meshOptions.edgeLength_mm = edge_mm;
+  return makeGarmentSetup(doc, meshPattern(doc, meshOptions));
 }
 
 Vec3 panelCentroid(const SimSetup& s, int panel) {
@@ -130,12 +146,9 @@ TEST(Arrangement, TheSkirtWithoutPlacementsWrapsTheTorsoOutsideTheBody) {
 TEST(Arrangement, NamesPutSleevesOnTheArmsAndHalvesBesideTheCentreLine) {
   const Mannequin* m = mannequin();
   if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
-  PatternDocument doc;
-  doc.metadata.title = "test shirt";
-  doc.fabrics.push_back(defaultFabric());
-  for (const char* name : {"left_ftorso", "right_ftorso", "left_btorso", "right_btorso", "left_sleeve_f",
-                           "right_sleeve_b", "skirt_front", "wb_back"})
-    doc.panels.push_back(rectangle(name, 200.0, 150.0));
+  const PatternDocument doc = namedRectangles("test shirt", {"left_ftorso", "right_ftorso", "left_btorso", "right_btorso",
+                                                             "left_sleeve_f", "right_sleeve_b", "skirt_front", "wb_back"},
+                                              200.0, 150.0);
   MeshOptions meshOptions;
   meshOptions.edgeLength_mm = 30.0;
   const GarmentMesh mesh = meshPattern(doc, meshOptions);
@@ -184,13 +197,8 @@ TEST(Arrangement, NamesPutSleevesOnTheArmsAndHalvesBesideTheCentreLine) {
 TEST(Arrangement, AHoodStandsUpFromTheNeckBase) {
   const Mannequin* m = mannequin();
   if (!m) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
-  PatternDocument doc;
-  doc.metadata.title = "test hoody";
-  doc.fabrics.push_back(defaultFabric());
-  for (const char* name : {"left_ftorso", "left_hood", "right_hood"}) doc.panels.push_back(rectangle(name, 200.0, 300.0));
-  MeshOptions meshOptions;
-  meshOptions.edgeLength_mm = 30.0;
-  SimSetup s = makeGarmentSetup(doc, meshPattern(doc, meshOptions));
+  const PatternDocument doc = namedRectangles("test hoody", {"left_ftorso", "left_hood", "right_hood"}, 200.0, 300.0);
+  SimSetup s = meshedSetup(doc, 30.0);
   const std::vector<PanelSlot> slots = choosePanelSlots(doc, s, m->cylinders);
   ASSERT_EQ(slots.size(), 3U);
   EXPECT_EQ(slots[0].hang, PanelHang::FromNeck);
@@ -220,9 +228,7 @@ SimSetup twoWidePanels(const Mannequin& m, const std::string& title, Diagnostics
   doc.metadata.title = title;
   doc.fabrics.push_back(defaultFabric());
   doc.panels = {rectangle("front", 800.0, 300.0), rectangle("back", 800.0, 300.0)};
-  MeshOptions meshOptions;
-  meshOptions.edgeLength_mm = 40.0;
-  SimSetup s = makeGarmentSetup(doc, meshPattern(doc, meshOptions));
+  SimSetup s = meshedSetup(doc, 40.0);
   arrangePanels(s, doc, m.cylinders, ArrangeOptions{}, &diag);
   return s;
 }
