@@ -12,8 +12,8 @@ constexpr double kContactSlack = 1e-4;
 
 void respondToColliders(ClothState& state, const ClothModel& model, const std::vector<ColliderPtr>& colliders,
                         double offset, double h, const std::vector<char>& pinned,
-                        const std::vector<double>* filterPressed, const std::vector<char>& nearColliders,
-                        ContactSet& contacts, WorkerPool& pool) {
+                        const std::vector<double>* filterPressed, bool positionBased,
+                        const std::vector<char>& nearColliders, ContactSet& contacts, WorkerPool& pool) {
   pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
       contacts.touching[v] = 0;
@@ -37,7 +37,11 @@ void respondToColliders(ClothState& state, const ClothModel& model, const std::v
         }
         const Vec3 tangential = vel - vel.dot(s.normal) * s.normal;
         const double speed = tangential.norm();
-        if (speed > 0.0) vel -= std::min(1.0, model.friction[v] * removed / speed) * tangential;
+        if (speed > 0.0) {
+          const Vec3 stopped = std::min(1.0, model.friction[v] * removed / speed) * tangential;
+          vel -= stopped;
+          if (positionBased) state.x[v] -= h * stopped;
+        }
         contacts.pressed[v] = removed;
       }
     }

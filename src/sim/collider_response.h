@@ -11,11 +11,16 @@
 namespace seamster::sim {
 
 /// `filterPressed` (may be null): normal velocity the integrator's constraint filter already withheld.
+/// `positionBased`: the integrator moves positions directly (XPBD), so the step's tangential slide is in the
+/// positions, not only in the velocity: friction then takes back h times the velocity it stops. Otherwise
+/// every substep's constraint projection lets a resting vertex creep along the surface unopposed, and a
+/// skirt slides down the hips (Macklin et al. 2014, "Unified particle physics", §6.1: friction in PBD acts
+/// on the positions).
 /// `nearColliders`: #V, vertices that may reach a collider this frame (nearColliderMask); the rest are skipped.
 void respondToColliders(ClothState& state, const ClothModel& model, const std::vector<ColliderPtr>& colliders,
                         double offset, double h, const std::vector<char>& pinned,
-                        const std::vector<double>* filterPressed, const std::vector<char>& nearColliders,
-                        ContactSet& contacts, WorkerPool& pool);
+                        const std::vector<double>* filterPressed, bool positionBased,
+                        const std::vector<char>& nearColliders, ContactSet& contacts, WorkerPool& pool);
 
 /// At a frame's start: which vertices could come within the offset of a collider during the frame, i.e.
 /// whose distance is under offset + 2 cm + 2·|v|·frameTime. Collider queries are the dearest part of a

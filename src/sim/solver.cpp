@@ -126,7 +126,7 @@ class SolverState {
     }
     if (setup.collision.selfCollision && proximityPass) selfCollision.resolve(state, welds, pool);
     respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed,
-                       nearColliders, contacts, pool);
+                       xpbd.has_value(), nearColliders, contacts, pool);
     welds.holdZipped(model.seamPairs, state, model.mass, pinned);
     welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
     welds.enforce(state, model.mass, pinned);

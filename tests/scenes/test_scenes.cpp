@@ -3,6 +3,7 @@
 // strain p95 ≤ 3 %; and the five-spring seam is rounder than the constraint method's crease.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -97,6 +98,34 @@ TEST(Scenes, TenPanelSkirtOnTheDefaultMannequin) {
   s.colliders.push_back(makeBodyCollider(field));
   Solver solver(s);
   expectAcceptable(solver, solver.run(), "ten-panel skirt");
+}
+
+double highestPoint(const FramePtr& f) {
+  double top = -1e9;
+  for (const Vec3& p : f->positions) top = std::max(top, p.y());
+  return top;
+}
+
+TEST(Scenes, XpbdHoldsTheTwoPanelSkirtOnTheHipsByFriction) {
+  // XPBD moves positions in its constraint sweeps, so friction that only slowed the velocity let every
+  // substep slide resting vertices down the body: the skirt fell 3 m in 150 frames. Friction now takes back
+  // the slide (collider_response.h); the waist hangs where implicit Euler hangs it, give or take the
+  // fast method's extra stretch.
+  const auto field = defaultMannequinField();
+  if (!field) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  double top[2];
+  for (IntegratorKind kind : {IntegratorKind::ImplicitEuler, IntegratorKind::Xpbd}) {
+    SimSetup s = testing::patternSetup("scenes/skirt_two_panel_on_body.json", 30.0);
+    s.colliders.push_back(makeBodyCollider(field));
+    s.integrator = defaultIntegratorSettings(kind);
+    s.stop.maxFrames = 150;
+    s.stop.settleFraction = 0.0;  // both run the same 150 frames
+    Solver solver(s);
+    const FramePtr f = solver.run();
+    ASSERT_NE(f->status, SimStatus::Failed) << toString(kind);
+    top[kind == IntegratorKind::Xpbd ? 1 : 0] = highestPoint(f);
+  }
+  EXPECT_NEAR(top[1], top[0], 0.06) << "implicit Euler's waist at " << top[0] << " m, XPBD's at " << top[1];
 }
 
 }  // namespace
