@@ -1,8 +1,13 @@
 // Speed of the solver: the thesis's ten-panel skirt (about 3,700 vertices at 14 mm edges; thesis: 3,748)
 // sewn onto the body for 1000 frames of 1/30 s, one thread. The thesis needed 5–30 minutes for 1000 frames.
+// The counters say what was made (untimed): strain, self-intersections, how much still moved in the last
+// frame, and the height of the highest point, the waist (1.035 m where implicit Euler hangs it).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "bench_sim_scene.h"
+#include "seamster/sim/garment_measures.h"
 #include "seamster/sim/solver.h"
 
 namespace {
@@ -18,9 +23,19 @@ void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps) {
   for (auto _ : state) {
     sim::Solver solver(setup);
     const sim::FramePtr f = solver.run();
+    state.PauseTiming();
+    // Speed means nothing without the result: a skirt that slid off the body sews "fast" too.
+    const sim::GarmentMeasures m = sim::measureGarment(solver, *f);
+    double waist = -1e9;
+    for (const Vec3& p : f->positions) waist = std::max(waist, p.y());
     state.counters["vertices"] = setup.vertexCount();
     state.counters["frames"] = f->frame;
-    state.counters["seam_gap_max_mm"] = f->measures.seamGapMax * 1e3;
+    state.counters["seam_gap_max_mm"] = m.seamGapMax * 1e3;
+    state.counters["strain_p95"] = m.strainP95;
+    state.counters["self_intersections"] = m.selfIntersections;
+    state.counters["moving_fraction"] = f->measures.movingFraction;
+    state.counters["waist_height_m"] = waist;
+    state.ResumeTiming();
   }
 }
 

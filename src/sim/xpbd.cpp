@@ -31,6 +31,8 @@ StepReport XpbdIntegrator::step(ClothState& state, const StepInputs& in, double 
     }
   });
   std::fill(lambda_.begin(), lambda_.end(), 0.0);
+  inverseMass_.resize(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v) inverseMass_[v] = in.pinned[v] ? 0.0 : 1.0 / model.mass[v];
   const SpringSet& sp = model.springs;
   for (int sweep = 0; sweep < iterations_; ++sweep) {
     for (const std::vector<int>& colour : colours_) {
@@ -44,14 +46,12 @@ StepReport XpbdIntegrator::step(ClothState& state, const StepInputs& in, double 
           const double len = d.norm();
           if (len < 1e-12) continue;
           const Vec3 n = d / len;
-          const double wa = in.pinned[a] ? 0.0 : 1.0 / model.mass[a];
-          const double wb = in.pinned[b] ? 0.0 : 1.0 / model.mass[b];
+          const double wa = inverseMass_[a], wb = inverseMass_[b];
           if (wa + wb <= 0.0) continue;
-          const double alphaTilde = 1.0 / (p.stiffness * h * h);
-          const double gamma = p.damping / (p.stiffness * h);
+          // The update above multiplied through by k h² (so α̃ = 1/(k h²) and γ = d/(k h) need no division).
+          const double kh2 = p.stiffness * h * h, dh = p.damping * h;
           const double rate = n.dot((state.x[a] - previous_[a]) - (state.x[b] - previous_[b]));
-          const double dl = (-(len - p.rest) - alphaTilde * lambda_[i] - gamma * rate) /
-                            ((1.0 + gamma) * (wa + wb) + alphaTilde);
+          const double dl = -(kh2 * (len - p.rest) + lambda_[i] + dh * rate) / ((kh2 + dh) * (wa + wb) + 1.0);
           lambda_[i] += dl;
           state.x[a] += wa * dl * n;
           state.x[b] -= wb * dl * n;

@@ -22,6 +22,7 @@ class XpbdIntegrator {
   std::vector<std::vector<int>> colours_;  ///< spring indices per colour
   std::vector<double> lambda_;
   std::vector<Vec3> previous_;
+  std::vector<double> inverseMass_;  ///< #V, 0 for a pinned vertex
 };
 
 }  // namespace seamster::sim
