@@ -1,13 +1,18 @@
-// Speed of cloth–cloth self-collision (src/sim/self_collision.cpp): one resolve(), vertex–triangle then
-// edge–edge proximity, on two states. (a) The ten-panel skirt at 14 mm edges after 150 frames of XPBD
-// sewing on the mannequin (40 substeps, as `seamster-cli sew --method xpbd --substeps 40`): the state the
-// solver meets once a frame. (b) Two 40 × 40 sheets of 1 cm squares 1 mm apart, turned 30° against each
-// other: every vertex and most crossing edges are closer than the 2 mm thickness, so the narrow phase and
-// the response dominate. One thread; the state is restored (untimed) before every call.
+// Speed of cloth–cloth self-collision (src/sim/self_collision.cpp): resolve(), vertex–triangle then
+// edge–edge proximity. One pass on a stored state, with a fresh SelfCollision every call, so the candidate
+// lists are built (argument 0), or with one SelfCollision for all calls, so the lists are kept (argument 1:
+// the state has not moved; the least a pass costs), on (a) the ten-panel skirt at 14 mm edges after 150
+// frames of XPBD sewing on the mannequin (40 substeps, as `seamster-cli sew --method xpbd --substeps 40`)
+// and (b) two 40 × 40 sheets of 1 cm squares 1 mm apart, turned 30° against each other: every vertex and
+// most crossing edges are closer than the 2 mm thickness, so the narrow phase and the response dominate.
+// And (c) passes as the solver runs them, keeping the lists between passes: one on each of the skirt's
+// frames 150–159 in turn (each 1/30 s after the last, twice the solver's interval between passes). One
+// thread; the state is restored (untimed) before every call.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "bench_sim_scene.h"
@@ -27,22 +32,26 @@ struct StoredState {
   sim::ClothState state;  ///< positions, and velocities over the last frame
 };
 
-StoredState skirtAfter150Frames() {
+// The skirt's states after frames 150 … 149 + count of XPBD sewing.
+std::vector<StoredState> skirtFrames(int count) {
   StoredState s{bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true), {}};
   s.setup.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::Xpbd);
   s.setup.integrator.substeps = 40;
-  s.setup.stop.maxFrames = 150;
+  s.setup.stop.maxFrames = 149 + count;
   s.setup.stop.settleFraction = 0.0;
   sim::Solver solver(s.setup);
-  std::vector<Vec3> previous;
+  std::vector<StoredState> frames;
   while (!solver.finished()) {
-    previous = solver.frame()->positions;
+    const std::vector<Vec3> previous = solver.frame()->positions;
     solver.step();
+    if (solver.frame()->frame < 150) continue;
+    s.state.x = solver.frame()->positions;
+    s.state.v.clear();
+    for (size_t v = 0; v < previous.size(); ++v)
+      s.state.v.push_back((s.state.x[v] - previous[v]) / s.setup.integrator.frameTime);
+    frames.push_back(s);
   }
-  s.state.x = solver.frame()->positions;
-  for (size_t v = 0; v < previous.size(); ++v)
-    s.state.v.push_back((s.state.x[v] - previous[v]) / s.setup.integrator.frameTime);
-  return s;
+  return frames;
 }
 
 // An n × n grid of `spacing` squares in the plane y = 0, centred on the origin, one panel.
@@ -78,9 +87,12 @@ StoredState twoOverlappingSheets() {
   return s;
 }
 
+// keepLists 0: a fresh SelfCollision every call, so the candidate lists are built; 1: one for all calls,
+// so every call after the first keeps the lists (the state has not moved): the least a pass costs.
 void timeResolve(benchmark::State& st, const StoredState& scene) {
+  const bool keepLists = st.range(0) != 0;
   const sim::ClothModel model = sim::buildClothModel(scene.setup);
-  sim::SelfCollision collision(scene.setup, model);
+  std::optional<sim::SelfCollision> collision(std::in_place, scene.setup, model);
   sim::SeamWelds welds(model.vertexCount());
   welds.snap(model.seamPairs, scene.state.x, scene.setup.sewing.snapDistance);
   sim::WorkerPool pool(1);
@@ -88,17 +100,50 @@ void timeResolve(benchmark::State& st, const StoredState& scene) {
   int pushed = 0;
   for (auto _ : st) {
     st.PauseTiming();
+    if (!keepLists) collision.emplace(scene.setup, model);
     state = scene.state;
     st.ResumeTiming();
-    pushed = collision.resolve(state, welds, pool);
+    pushed = collision->resolve(state, welds, pool);
   }
   st.counters["vertices"] = model.vertexCount();
   st.counters["pushed"] = pushed;
+  const sim::SelfCollision::Counts& counts = collision->counts();
+  st.counters["vt_listed"] = static_cast<double>(counts.vertexTriangleCandidates) / static_cast<double>(counts.passes);
+  st.counters["ee_listed"] = static_cast<double>(counts.edgeEdgeCandidates) / static_cast<double>(counts.passes);
 }
 
 void BM_SelfCollisionTenPanelSkirt(benchmark::State& st) {
-  static const StoredState scene = skirtAfter150Frames();
+  static const StoredState scene = skirtFrames(1).front();
   timeResolve(st, scene);
+}
+
+void BM_SelfCollisionTenPanelSkirtTenFrames(benchmark::State& st) {
+  static const std::vector<StoredState> frames = skirtFrames(10);
+  const sim::SimSetup& setup = frames.front().setup;
+  const sim::ClothModel model = sim::buildClothModel(setup);
+  sim::SeamWelds welds(model.vertexCount());
+  welds.snap(model.seamPairs, frames.front().state.x, setup.sewing.snapDistance);
+  sim::WorkerPool pool(1);
+  sim::ClothState state;
+  sim::SelfCollision::Counts counts;
+  for (auto _ : st) {
+    st.PauseTiming();
+    sim::SelfCollision collision(setup, model);
+    for (const StoredState& frame : frames) {
+      state = frame.state;
+      st.ResumeTiming();
+      collision.resolve(state, welds, pool);
+      st.PauseTiming();
+    }
+    counts = collision.counts();
+    st.ResumeTiming();
+  }
+  const double passes = static_cast<double>(counts.passes);
+  st.counters["passes"] = passes;
+  st.counters["vt_builds"] = static_cast<double>(counts.vertexTriangleBuilds);
+  st.counters["ee_builds"] = static_cast<double>(counts.edgeEdgeBuilds);
+  st.counters["vt_listed_per_pass"] = static_cast<double>(counts.vertexTriangleCandidates) / passes;
+  st.counters["ee_listed_per_pass"] = static_cast<double>(counts.edgeEdgeCandidates) / passes;
 }
 
 void BM_SelfCollisionTwoOverlappingSheets(benchmark::State& st) {
@@ -106,8 +151,9 @@ void BM_SelfCollisionTwoOverlappingSheets(benchmark::State& st) {
   timeResolve(st, scene);
 }
 
-BENCHMARK(BM_SelfCollisionTenPanelSkirt)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SelfCollisionTwoOverlappingSheets)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTenPanelSkirt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTwoOverlappingSheets)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTenPanelSkirtTenFrames)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

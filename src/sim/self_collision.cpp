@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace seamster::sim {
 namespace {
@@ -58,8 +59,23 @@ std::pair<double, double> closestSegmentParameters(const Vec3& p1, const Vec3& q
   return {s, t};
 }
 
+// Squared distance between segments p1q1 and p2q2, ends included: the closest points of Ericson §5.1.9,
+// with his cases for an edge of zero length (it can grow an interior before the list is built again).
+double segmentGapSquared(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm();
+  double s = 0.0, t = 0.0;
+  if (a > 0.0 && e > 0.0)
+    std::tie(s, t) = closestSegmentParameters(p1, q1, p2, q2);
+  else if (e > 0.0)
+    t = std::clamp(d2.dot(r) / e, 0.0, 1.0);
+  else if (a > 0.0)
+    s = std::clamp(-d1.dot(r) / a, 0.0, 1.0);
+  return ((p1 + s * d1) - (p2 + t * d2)).squaredNorm();
+}
+
 // An edge as one grid slot lists it, copied next to the others so the pair loop reads them from the cache:
-// its box, and its grown box widened by the rounding margin of the pass (see apartBothWays).
+// its box, and that box grown by the reach and widened by the rounding margin of the pass (see apartBothWays).
 struct ListedEdge {
   Vec3 lo, hi, wideLo, wideHi;
   std::int64_t cell;
@@ -67,9 +83,9 @@ struct ListedEdge {
   std::array<int, 2> ends;
 };
 
-// Edges i and j surely apart: i's box misses j's grown box widened by a margin several times any rounding
-// error of the ordered box test. Then the ordered test finds them apart whichever of the two comes first,
-// so this needs no edge order, and it passes every pair that test passes. No branch: most pairs are apart.
+// Edges i and j surely apart: i's box misses j's box grown by the reach and widened by a margin several times
+// any rounding error of that test, so their segments are farther apart than the reach. The test is the same
+// whichever comes first, so it needs no edge order. No branch: most pairs are apart.
 bool apartBothWays(const ListedEdge& i, const ListedEdge& j) {
   return (i.lo.x() > j.wideHi.x()) | (i.lo.y() > j.wideHi.y()) | (i.lo.z() > j.wideHi.z()) |
          (j.wideLo.x() > i.hi.x()) | (j.wideLo.y() > i.hi.y()) | (j.wideLo.z() > i.hi.z());
@@ -81,55 +97,12 @@ bool shareAnEnd(const ListedEdge& a, const ListedEdge& b) {
 
 }  // namespace
 
-std::int64_t SpatialHash::key(int i, int j, int k) {
-  // 21 bits per axis: ±1 million cells, far beyond any garment at centimetre cells.
-  const auto pack = [](int c) { return static_cast<std::int64_t>(c + (1 << 20)) & ((1 << 21) - 1); };
-  return (pack(i) << 42) | (pack(j) << 21) | pack(k);
-}
-
-std::size_t SpatialHash::slotOf(std::int64_t key) const {
-  // Fibonacci hashing (Knuth, TAOCP vol. 3 §6.4): the top bits of the key times 2⁶⁴/φ.
-  return static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ULL) >> (64 - bits_));
-}
-
-void SpatialHash::build(const std::vector<CellBox>& boxes) {
-  const auto forEachCell = [](const CellBox& b, const auto& visit) {
-    for (int i = b.lo[0]; i <= b.hi[0]; ++i)
-      for (int j = b.lo[1]; j <= b.hi[1]; ++j)
-        for (int k = b.lo[2]; k <= b.hi[2]; ++k)
-          visit(key(i, j, k), (i == b.lo[0] ? 1 : 0) | (j == b.lo[1] ? 2 : 0) | (k == b.lo[2] ? 4 : 0));
-  };
-  std::size_t total = 0;
-  for (const CellBox& b : boxes)
-    total += static_cast<std::size_t>(b.hi[0] - b.lo[0] + 1) * static_cast<std::size_t>(b.hi[1] - b.lo[1] + 1) *
-             static_cast<std::size_t>(b.hi[2] - b.lo[2] + 1);
-  // A slot per four entries: a cell lists a dozen items, so few cells share a slot.
-  bits_ = 1;
-  while ((std::size_t{4} << bits_) < total) ++bits_;
-  const std::size_t groups = std::size_t{8} << bits_;
-  start_.assign(groups + 1, 0);
-  for (const CellBox& b : boxes)
-    forEachCell(b, [&](std::int64_t cell, int lowest) { ++start_[8 * slotOf(cell) + lowest + 1]; });
-  for (std::size_t g = 0; g < groups; ++g) start_[g + 1] += start_[g];
-  fill_.assign(start_.begin(), start_.end() - 1);
-  entries_.resize(total);
-  for (int item = 0; item < static_cast<int>(boxes.size()); ++item)
-    forEachCell(boxes[item], [&](std::int64_t cell, int lowest) {
-      entries_[static_cast<std::size_t>(fill_[8 * slotOf(cell) + lowest]++)] = {cell, item};
-    });
-}
-
-std::span<const SpatialHash::Entry> SpatialHash::slot(std::size_t s) const {
-  return {entries_.data() + start_[8 * s], entries_.data() + start_[8 * s + 8]};
-}
-
-std::span<const SpatialHash::Entry> SpatialHash::group(std::size_t s, int lowest) const {
-  const std::size_t g = 8 * s + static_cast<std::size_t>(lowest);
-  return {entries_.data() + start_[g], entries_.data() + start_[g + 1]};
-}
-
-SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
-    : triangles_(setup.triangles), vertexPanel_(setup.panelOf), thickness_(setup.collision.clothThickness) {
+SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model, double skin)
+    : triangles_(setup.triangles),
+      vertexPanel_(setup.panelOf),
+      thickness_(setup.collision.clothThickness),
+      triangleSkin_(skin),
+      edgeSkin_(skin) {
   panelCount_ = static_cast<int>(setup.panelFabrics.size());
   mayTouch_.assign(static_cast<size_t>(panelCount_ * panelCount_), setup.touchingPanels.empty() ? 1 : 0);
   for (const auto& [p, q] : setup.touchingPanels) {
@@ -142,6 +115,7 @@ SelfCollision::SelfCollision(const SimSetup& setup, const ClothModel& model)
   edge = model.springs.structuralEnd > 0 ? edge / model.springs.structuralEnd : thickness_;
   cell_ = std::max(edge, 2.0 * thickness_);
   contacts_.assign(static_cast<size_t>(model.vertexCount()), {});
+  nearTriangles_.assign(static_cast<size_t>(model.vertexCount()), {});
   weldRoot_.resize(static_cast<size_t>(model.vertexCount()));
   partners_.assign(static_cast<size_t>(model.vertexCount()), {});
   for (const SeamPair& p : model.seamPairs) {
@@ -168,27 +142,41 @@ CellBox SelfCollision::cellsCovered(const Vec3& lo, const Vec3& hi) const {
 
 int SelfCollision::resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool) {
   for (int v = 0; v < static_cast<int>(weldRoot_.size()); ++v) weldRoot_[v] = welds.root(v);
+  ++counts_.passes;
   const int pushed = resolveVertexTriangle(state, pool);
   return pushed + resolveEdgeEdge(state, pool);
 }
 
-int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
-  // Each triangle is listed in the cells its box grown by the thickness covers; a vertex looks only in its
-  // own cell: a triangle closer than the thickness covers it.
+bool SelfCollision::trianglesWellShaped(const std::vector<Vec3>& x) const {
+  // closestOnTriangle's weights inside a triangle are products of dot products over the squared doubled area
+  // (edge × altitude)², so they err by about ε ((edge + distance) / altitude)². For an altitude above 10⁻⁴
+  // of the longest edge and a vertex a few edges away at most, its point is within 10⁻⁷ edge of the true
+  // closest point, far inside the margin of CandidateSkin::holds. A needle could put it anywhere, so a pass
+  // that meets one builds the lists as the plain search would meet them, and does not keep them.
+  for (const Triangle& t : triangles_) {
+    const Vec3 ab = x[t[1]] - x[t[0]], ac = x[t[2]] - x[t[0]], bc = x[t[2]] - x[t[1]];
+    const double longest = std::max({ab.squaredNorm(), ac.squaredNorm(), bc.squaredNorm()});
+    if (!(ab.cross(ac).squaredNorm() >= 1e-8 * longest * longest)) return false;
+  }
+  return true;
+}
+
+void SelfCollision::findNearTriangles(const ClothState& state, WorkerPool& pool) {
+  // Each triangle is listed in the cells its box grown by the reach covers; a vertex looks only in its own
+  // cell: a triangle within the reach covers it.
+  const double reach = thickness_ + triangleSkin_.skin();
   cellBoxes_.resize(triangles_.size());
   for (int t = 0; t < static_cast<int>(triangles_.size()); ++t) {
     const Triangle& tri = triangles_[t];
-    Vec3 lo = state.x[tri[0]].cwiseMin(state.x[tri[1]]).cwiseMin(state.x[tri[2]]).array() - thickness_;
-    Vec3 hi = state.x[tri[0]].cwiseMax(state.x[tri[1]]).cwiseMax(state.x[tri[2]]).array() + thickness_;
+    Vec3 lo = state.x[tri[0]].cwiseMin(state.x[tri[1]]).cwiseMin(state.x[tri[2]]).array() - reach;
+    Vec3 hi = state.x[tri[0]].cwiseMax(state.x[tri[1]]).cwiseMax(state.x[tri[2]]).array() + reach;
     cellBoxes_[t] = cellsCovered(lo, hi);
   }
   triangleGrid_.build(cellBoxes_);
-  const int nv = static_cast<int>(state.x.size());
-  // Detection in parallel, one contact list per vertex; the response after, in vertex order, so it is
-  // deterministic and every push on a vertex has its reaction on the triangle (momentum is conserved).
-  pool.parallelFor(nv, [&](int begin, int end) {
+  pool.parallelFor(static_cast<int>(state.x.size()), [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
-      contacts_[v].clear();
+      std::vector<int>& near = nearTriangles_[v];
+      near.clear();
       const Vec3& p = state.x[v];
       const std::int64_t key = SpatialHash::key(cellOf(p.x()), cellOf(p.y()), cellOf(p.z()));
       for (const SpatialHash::Entry& entry : triangleGrid_.slot(triangleGrid_.slotOf(key))) {
@@ -197,16 +185,50 @@ int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
         const Triangle& tri = triangles_[t];
         if (!mayTouch_[vertexPanel_[v] * panelCount_ + trianglePanel_[t]]) continue;
         if (joined(v, tri[0]) || joined(v, tri[1]) || joined(v, tri[2])) continue;
-        const Vec3& a = state.x[tri[0]];
-        const Vec3& b = state.x[tri[1]];
-        const Vec3& c = state.x[tri[2]];
-        const Vec3 q = closestOnTriangle(p, a, b, c);
-        const double d = (p - q).norm();
-        if (d < thickness_) contacts_[v].push_back(t);
+        const Vec3 q = closestOnTriangle(p, state.x[tri[0]], state.x[tri[1]], state.x[tri[2]]);
+        if ((p - q).norm() < reach) near.push_back(t);
       }
-      std::sort(contacts_[v].begin(), contacts_[v].end());  // the response meets the triangles in ascending order
+      std::sort(near.begin(), near.end());  // the response meets the triangles in ascending order
     }
   });
+}
+
+bool SelfCollision::vertexTooClose(int v, int t, const std::vector<Vec3>& x) const {
+  const Triangle& tri = triangles_[t];
+  if (joined(v, tri[0]) || joined(v, tri[1]) || joined(v, tri[2])) return false;
+  const Vec3& p = x[v];
+  const Vec3& a = x[tri[0]];
+  const Vec3& b = x[tri[1]];
+  const Vec3& c = x[tri[2]];
+  if (!((p - closestOnTriangle(p, a, b, c)).norm() < thickness_)) return false;
+  // The plain search met the pair only where the triangle's box grown by the thickness covers the
+  // vertex's cell: the same test, so a pair at a rounding's distance from a cell face is decided alike.
+  const CellBox box = cellsCovered(Vec3(a.cwiseMin(b).cwiseMin(c).array() - thickness_),
+                                   Vec3(a.cwiseMax(b).cwiseMax(c).array() + thickness_));
+  const std::array<int, 3> cell = {cellOf(p.x()), cellOf(p.y()), cellOf(p.z())};
+  for (int k = 0; k < 3; ++k)
+    if (cell[k] < box.lo[k] || cell[k] > box.hi[k]) return false;
+  return true;
+}
+
+int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
+  const bool wellShaped = trianglesWellShaped(state.x);
+  if (!wellShaped || !triangleSkin_.holds(state.x)) {
+    findNearTriangles(state, pool);
+    triangleSkin_.built(state.x, wellShaped);
+    ++counts_.vertexTriangleBuilds;
+  }
+  const int nv = static_cast<int>(state.x.size());
+  // Detection in parallel, one contact list per vertex; the response after, in vertex order, so it is
+  // deterministic and every push on a vertex has its reaction on the triangle (momentum is conserved).
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) {
+      contacts_[v].clear();
+      for (int t : nearTriangles_[v])
+        if (vertexTooClose(v, t, state.x)) contacts_[v].push_back(t);
+    }
+  });
+  for (const auto& near : nearTriangles_) counts_.vertexTriangleCandidates += static_cast<long>(near.size());
   int pushed = 0;
   for (int v = 0; v < nv; ++v) {
     for (int t : contacts_[v]) {
@@ -237,8 +259,11 @@ int SelfCollision::resolveVertexTriangle(ClothState& state, WorkerPool& pool) {
   return pushed;
 }
 
-bool SelfCollision::edgeBoxesApart(int e, int f) const {
-  return (edgeLo_[e].array() > grownHi_[f].array()).any() || (grownLo_[f].array() > edgeHi_[e].array()).any();
+bool SelfCollision::edgeBoxesApart(int e, int f, const std::vector<Vec3>& x) const {
+  const Vec3 &p = x[edges_[e][0]], &q = x[edges_[e][1]], &r = x[edges_[f][0]], &u = x[edges_[f][1]];
+  const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+  const Vec3 grownLo = r.cwiseMin(u).array() - thickness_, grownHi = r.cwiseMax(u).array() + thickness_;
+  return (lo.array() > grownHi.array()).any() || (grownLo.array() > hi.array()).any();
 }
 
 bool SelfCollision::edgesTooClose(int e, int f, const std::vector<Vec3>& x) const {
@@ -253,36 +278,33 @@ bool SelfCollision::edgesTooClose(int e, int f, const std::vector<Vec3>& x) cons
   return gap.squaredNorm() < thickness_ * thickness_;
 }
 
-int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
+void SelfCollision::findNearEdges(const ClothState& state, WorkerPool& pool) {
   const int ne = static_cast<int>(edges_.size());
-  // Each edge is listed in the cells its box grown by the thickness covers: two edges closer than the
-  // thickness share a cell.
+  const double reach = thickness_ + edgeSkin_.skin();
+  // The margin of apartBothWays: each rounding in the box test errs by at most 2⁻⁵² of the largest coordinate
+  // M (plus the reach); 10⁻¹² M + 1 nm exceeds three of them for any M.
+  double largest = reach;
+  for (const Vec3& p : state.x) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  const double margin = 1e-9 + 1e-12 * largest;
+  // Each edge is listed in the cells its box grown by half the reach (and the margin) covers: two edges
+  // within the reach share a cell.
   cellBoxes_.resize(edges_.size());
   edgeLo_.resize(edges_.size());
   edgeHi_.resize(edges_.size());
-  grownLo_.resize(edges_.size());
-  grownHi_.resize(edges_.size());
   for (int e = 0; e < ne; ++e) {
     const Vec3& p = state.x[edges_[e][0]];
     const Vec3& q = state.x[edges_[e][1]];
     edgeLo_[e] = p.cwiseMin(q);
     edgeHi_[e] = p.cwiseMax(q);
-    grownLo_[e] = edgeLo_[e].array() - thickness_;
-    grownHi_[e] = edgeHi_[e].array() + thickness_;
-    cellBoxes_[e] = cellsCovered(grownLo_[e], grownHi_[e]);
+    cellBoxes_[e] = cellsCovered(Vec3(edgeLo_[e].array() - (0.5 * reach + margin)),
+                                 Vec3(edgeHi_[e].array() + (0.5 * reach + margin)));
   }
   edgeGrid_.build(cellBoxes_);
-  // Detection in parallel over the grid's slots, each chunk of slots listing its pairs; they are sorted after,
-  // and the response meets them in that order, so the result does not depend on the thread count. A pair
-  // sharing several cells is tested only in the first, the low corner of where their grown boxes meet: along
+  // In parallel over the grid's slots, each chunk of slots listing its pairs; they are sorted after. A pair
+  // sharing several cells is met only in the first, the low corner of where their grown boxes meet: along
   // every axis the lowest cell of one of the two boxes, so the union of their groups' axes is all three.
   const int slots = edgeGrid_.slotCount();
   chunkContacts_.resize(static_cast<size_t>((slots + WorkerPool::kChunk - 1) / WorkerPool::kChunk));
-  // The margin of apartBothWays: each rounding in the box test errs by at most 2⁻⁵² of the largest coordinate
-  // M (plus the thickness); 10⁻¹² M + 1 nm exceeds three of them for any M.
-  double largest = thickness_;
-  for (const Vec3& p : state.x) largest = std::max(largest, p.cwiseAbs().maxCoeff());
-  const double margin = 1e-9 + 1e-12 * largest;
   pool.parallelFor(slots, [&](int begin, int end) {
     std::vector<std::array<int, 2>>& found = chunkContacts_[static_cast<size_t>(begin / WorkerPool::kChunk)];
     found.clear();
@@ -294,8 +316,8 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
       listed.clear();
       for (const SpatialHash::Entry& entry : slot) {
         const int e = entry.item;
-        listed.push_back({edgeLo_[e], edgeHi_[e], grownLo_[e].array() - margin, grownHi_[e].array() + margin,
-                          entry.cell, e, edges_[e]});
+        listed.push_back({edgeLo_[e], edgeHi_[e], edgeLo_[e].array() - (reach + margin),
+                          edgeHi_[e].array() + (reach + margin), entry.cell, e, edges_[e]});
       }
       near.resize(listed.size());
       std::array<size_t, 9> group;  // group g of the slot is listed[group[g], group[g + 1])
@@ -314,17 +336,45 @@ int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
             }
             for (size_t k = 0; k < n; ++k) {
               const size_t j = near[k];
-              const int e = std::min(listed[i].edge, listed[j].edge), f = std::max(listed[i].edge, listed[j].edge);
-              if (listed[i].cell == listed[j].cell && !edgeBoxesApart(e, f) && edgesTooClose(e, f, state.x))
-                found.push_back({e, f});
+              if (listed[i].cell != listed[j].cell) continue;
+              const auto [a0, a1] = listed[i].ends;
+              const auto [b0, b1] = listed[j].ends;
+              if (!mayTouch_[vertexPanel_[a0] * panelCount_ + vertexPanel_[b0]]) continue;
+              if (joined(a0, b0) || joined(a0, b1) || joined(a1, b0) || joined(a1, b1)) continue;
+              const auto& x = state.x;
+              if (segmentGapSquared(x[a0], x[a1], x[b0], x[b1]) < reach * reach)
+                found.push_back({std::min(listed[i].edge, listed[j].edge), std::max(listed[i].edge, listed[j].edge)});
             }
           }
         }
     }
   });
+  nearEdges_.clear();
+  for (const auto& found : chunkContacts_) nearEdges_.insert(nearEdges_.end(), found.begin(), found.end());
+  std::sort(nearEdges_.begin(), nearEdges_.end());  // the response meets the pairs in ascending order
+}
+
+int SelfCollision::resolveEdgeEdge(ClothState& state, WorkerPool& pool) {
+  if (!edgeSkin_.holds(state.x)) {
+    findNearEdges(state, pool);
+    edgeSkin_.built(state.x, true);
+    ++counts_.edgeEdgeBuilds;
+  }
+  // Detection in parallel over the listed pairs, each chunk keeping its contacts in the list's order, so
+  // they come out ascending and the result does not depend on the thread count.
+  const int listed = static_cast<int>(nearEdges_.size());
+  chunkContacts_.resize(static_cast<size_t>((listed + WorkerPool::kChunk - 1) / WorkerPool::kChunk));
+  pool.parallelFor(listed, [&](int begin, int end) {
+    std::vector<std::array<int, 2>>& found = chunkContacts_[static_cast<size_t>(begin / WorkerPool::kChunk)];
+    found.clear();
+    for (int i = begin; i < end; ++i) {
+      const auto [e, f] = nearEdges_[i];
+      if (!edgeBoxesApart(e, f, state.x) && edgesTooClose(e, f, state.x)) found.push_back({e, f});
+    }
+  });
+  counts_.edgeEdgeCandidates += listed;
   edgeContacts_.clear();
   for (const auto& found : chunkContacts_) edgeContacts_.insert(edgeContacts_.end(), found.begin(), found.end());
-  std::sort(edgeContacts_.begin(), edgeContacts_.end());
   int pushed = 0;
   for (const auto [e, f] : edgeContacts_) {
     const std::array<int, 4> v = {edges_[e][0], edges_[e][1], edges_[f][0], edges_[f][1]};

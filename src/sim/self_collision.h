@@ -15,72 +15,59 @@
 // conserved. Closest points at an edge's end are a vertex near an edge, which vertex–triangle proximity
 // already resolves. Edges sharing a vertex, a weld or a seam partner are never pushed apart.
 //
-// The broad phase runs once a frame on every vertex, triangle and edge, so its cost is the cost of
-// self-collision (docs/performance.md, "Self-collision broad phase"): the grid is built by counting sort,
-// edge pairs are met once per grid cell rather than searched for from each edge, and the exact tests run
-// only on pairs a branch-free test cannot rule out. The contacts found, and the order they are answered in,
-// are those of a plain search: results are the same to the bit for any thread count.
+// The broad phase (docs/performance.md, "Self-collision broad phase") lists the pairs closer than the
+// thickness plus a skin, and the lists are kept between passes while the cloth moves less than the skin
+// (proximity_candidates.h): a pass then runs the exact test on the listed pairs only. When a list is built,
+// the grid is a spatial hash built by counting sort, edge pairs are met once per grid cell rather than
+// searched for from each edge, and the distance is computed only for pairs a branch-free test cannot rule
+// out. The contacts found, and the order they are answered in, are those of a plain search of every pair:
+// results are the same to the bit whether a list is kept or built, and for any thread count.
 #pragma once
 
 #include <array>
-#include <cstdint>
-#include <span>
 #include <vector>
 
 #include "cloth_model.h"
 #include "cloth_state.h"
+#include "proximity_candidates.h"
+#include "proximity_grid.h"
 #include "seam_welds.h"
 
 namespace seamster::sim {
 
-/// The cells of a uniform grid a box covers: integer coordinates lo ≤ (i, j, k) ≤ hi.
-struct CellBox {
-  std::array<int, 3> lo, hi;
-};
-
-/// The broad phase's uniform grid, stored as a spatial hash (Teschner et al. 2003, "Optimized spatial hashing
-/// for collision detection of deformable objects"): every item is listed in each cell its box covers. The
-/// lists are built by counting sort in time linear in the entries, with no comparison sort. Within a cell the
-/// entries are grouped by the axes along which the cell is the lowest the item's box covers (bit a of the
-/// group for axis a), and ascending by item within a group; a pair query then visits only the groups that
-/// can hold the pair's first shared cell, so no pair is met twice. Cells that hash alike share a slot;
-/// every entry records its cell, so a query skips the others.
-class SpatialHash {
- public:
-  struct Entry {
-    std::int64_t cell;  ///< the packed cell coordinates (key)
-    int item;
-  };
-  static std::int64_t key(int i, int j, int k);
-  void build(const std::vector<CellBox>& boxes);
-  int slotCount() const { return 1 << bits_; }
-  std::size_t slotOf(std::int64_t key) const;
-  /// Every entry of a slot; entries of several cells may share it.
-  std::span<const Entry> slot(std::size_t s) const;
-  /// The entries of one group of a slot, items ascending.
-  std::span<const Entry> group(std::size_t s, int lowest) const;
-
- private:
-
-  int bits_ = 0;
-  std::vector<int> start_;  ///< #slots × 8 + 1: group g of slot s is [start_[8s + g], start_[8s + g + 1])
-  std::vector<int> fill_;   ///< #slots × 8, the next free entry of each group while building
-  std::vector<Entry> entries_;
-};
-
 class SelfCollision {
  public:
-  SelfCollision(const SimSetup& setup, const ClothModel& model);
+  /// The skin of the candidate lists, m: measured best of 1–4 mm on the ten-panel skirt (docs/performance.md,
+  /// "Self-collision broad phase"); a larger skin lists more pairs, a smaller one builds the lists more often.
+  static constexpr double kDefaultSkin = 2e-3;
+  /// Counts since construction, for benchmarks and tests.
+  struct Counts {
+    long passes = 0;
+    long vertexTriangleBuilds = 0, edgeEdgeBuilds = 0;          ///< passes that built the list afresh
+    long vertexTriangleCandidates = 0, edgeEdgeCandidates = 0;  ///< pairs tested exactly, over all passes
+  };
+
+  SelfCollision(const SimSetup& setup, const ClothModel& model, double skin = kDefaultSkin);
   /// Resolves vertex–triangle, then edge–edge proximity; returns how many pairs were pushed apart.
   int resolve(ClothState& state, const SeamWelds& welds, WorkerPool& pool);
+  const Counts& counts() const { return counts_; }
 
  private:
   int cellOf(double x) const;
   CellBox cellsCovered(const Vec3& lo, const Vec3& hi) const;
+  /// No triangle is a needle, so the closest points computed on triangles are within rounding of the true ones.
+  bool trianglesWellShaped(const std::vector<Vec3>& x) const;
+  /// Lists for every vertex the triangles closer than thickness + skin, ascending.
+  void findNearTriangles(const ClothState& state, WorkerPool& pool);
+  /// Lists the pairs of edges e < f closer than thickness + skin (ends included), ascending.
+  void findNearEdges(const ClothState& state, WorkerPool& pool);
   int resolveVertexTriangle(ClothState& state, WorkerPool& pool);
   int resolveEdgeEdge(ClothState& state, WorkerPool& pool);
-  /// Edge e's box farther than the thickness from edge f's along some axis: the broad phase's test.
-  bool edgeBoxesApart(int e, int f) const;
+  /// Vertex–triangle narrow phase for a listed pair: the plain search's test (the triangle's box grown by the
+  /// thickness covers the vertex's grid cell, nothing joined, closer than the thickness).
+  bool vertexTooClose(int v, int t, const std::vector<Vec3>& x) const;
+  /// Edge e's box farther than the thickness from edge f's along some axis: the plain search's box test.
+  bool edgeBoxesApart(int e, int f, const std::vector<Vec3>& x) const;
   /// Edge–edge narrow phase for edges e < f whose boxes are within the thickness: panels that may touch,
   /// nothing joined, closest points inside both edges and closer than the thickness.
   bool edgesTooClose(int e, int f, const std::vector<Vec3>& x) const;
@@ -99,11 +86,16 @@ class SelfCollision {
   std::vector<double> inverseMass_;          ///< #V, 0 for pinned vertices
   std::vector<CellBox> cellBoxes_;           ///< per triangle or edge, the cells its grown box covers
   SpatialHash triangleGrid_, edgeGrid_;
+  // The candidate lists, each with the positions it was built on. Panels that cannot touch and joined
+  // vertices are left out when a list is built: welds only ever grow, so a weld is checked again per pass.
+  CandidateSkin triangleSkin_, edgeSkin_;
+  std::vector<std::vector<int>> nearTriangles_;  ///< #V triangles within thickness + skin at the build
+  std::vector<std::array<int, 2>> nearEdges_;    ///< edge pairs (e < f) within thickness + skin at the build
   std::vector<std::vector<int>> contacts_;      ///< #V triangles each vertex is too close to
-  std::vector<Vec3> edgeLo_, edgeHi_;           ///< this pass's bounding box of every edge
-  std::vector<Vec3> grownLo_, grownHi_;         ///< the same grown by the thickness
-  std::vector<std::vector<std::array<int, 2>>> chunkContacts_;  ///< per chunk of slots, edge pairs (e < f) too close
-  std::vector<std::array<int, 2>> edgeContacts_;                ///< all of them, in ascending order
+  std::vector<Vec3> edgeLo_, edgeHi_;           ///< at a build, the bounding box of every edge
+  std::vector<std::vector<std::array<int, 2>>> chunkContacts_;  ///< per chunk, edge pairs (e < f) found
+  std::vector<std::array<int, 2>> edgeContacts_;                ///< edge pairs too close, in ascending order
+  Counts counts_;
 };
 
 }  // namespace seamster::sim
