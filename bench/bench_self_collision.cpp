@@ -6,8 +6,8 @@
 // and (b) two 40 × 40 sheets of 1 cm squares 1 mm apart, turned 30° against each other: every vertex and
 // most crossing edges are closer than the 2 mm thickness, so the narrow phase and the response dominate.
 // And (c) passes as the solver runs them, keeping the lists between passes: one on each of the skirt's
-// frames 150–159 in turn (each 1/30 s after the last, twice the solver's interval between passes). One
-// thread; the state is restored (untimed) before every call.
+// frames 150–159, or 700–709 (when it moves slowly, settling), in turn, each 1/30 s after the last (twice
+// the solver's interval between passes). One thread; the state is restored (untimed) before every call.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -32,19 +32,19 @@ struct StoredState {
   sim::ClothState state;  ///< positions, and velocities over the last frame
 };
 
-// The skirt's states after frames 150 … 149 + count of XPBD sewing.
-std::vector<StoredState> skirtFrames(int count) {
+// The skirt's states after frames first … first + count − 1 of XPBD sewing.
+std::vector<StoredState> skirtFrames(int first, int count) {
   StoredState s{bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true), {}};
   s.setup.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::Xpbd);
   s.setup.integrator.substeps = 40;
-  s.setup.stop.maxFrames = 149 + count;
+  s.setup.stop.maxFrames = first + count - 1;
   s.setup.stop.settleFraction = 0.0;
   sim::Solver solver(s.setup);
   std::vector<StoredState> frames;
   while (!solver.finished()) {
     const std::vector<Vec3> previous = solver.frame()->positions;
     solver.step();
-    if (solver.frame()->frame < 150) continue;
+    if (solver.frame()->frame < first) continue;
     s.state.x = solver.frame()->positions;
     s.state.v.clear();
     for (size_t v = 0; v < previous.size(); ++v)
@@ -113,12 +113,11 @@ void timeResolve(benchmark::State& st, const StoredState& scene) {
 }
 
 void BM_SelfCollisionTenPanelSkirt(benchmark::State& st) {
-  static const StoredState scene = skirtFrames(1).front();
+  static const StoredState scene = skirtFrames(150, 1).front();
   timeResolve(st, scene);
 }
 
-void BM_SelfCollisionTenPanelSkirtTenFrames(benchmark::State& st) {
-  static const std::vector<StoredState> frames = skirtFrames(10);
+void timeFrames(benchmark::State& st, const std::vector<StoredState>& frames) {
   const sim::SimSetup& setup = frames.front().setup;
   const sim::ClothModel model = sim::buildClothModel(setup);
   sim::SeamWelds welds(model.vertexCount());
@@ -151,9 +150,20 @@ void BM_SelfCollisionTwoOverlappingSheets(benchmark::State& st) {
   timeResolve(st, scene);
 }
 
+void BM_SelfCollisionTenPanelSkirtFrames150To159(benchmark::State& st) {
+  static const std::vector<StoredState> frames = skirtFrames(150, 10);
+  timeFrames(st, frames);
+}
+
+void BM_SelfCollisionTenPanelSkirtFrames700To709(benchmark::State& st) {
+  static const std::vector<StoredState> frames = skirtFrames(700, 10);
+  timeFrames(st, frames);
+}
+
 BENCHMARK(BM_SelfCollisionTenPanelSkirt)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SelfCollisionTwoOverlappingSheets)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SelfCollisionTenPanelSkirtTenFrames)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTenPanelSkirtFrames150To159)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SelfCollisionTenPanelSkirtFrames700To709)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
