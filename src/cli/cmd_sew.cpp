@@ -45,8 +45,6 @@ const std::vector<OptionSpec> kSewOptions = {
     {"iterations", true, "CG iteration cap (implicit Euler) or sweeps per substep (XPBD)"},
     {"tolerance", true, "CG relative residual (implicit Euler, default 1e-7)"},
     {"no-self-collision", false, "skip cloth–cloth proximity (faster; for single-layer drapes)"},
-    {"bridge-creases", false,
-     "bridge the body's creases too narrow for two layers of cloth (arms that nearly touch the torso)"},
     {"threads", true, "worker threads (default 1); results are identical for any count"},
 };
 
@@ -130,8 +128,7 @@ int runSew(const CommandArgs& argv) {
     for (const Diagnostic& d : body.diagnostics.items()) std::cerr << formatDiagnostic(d, bodyPath->string()) << "\n";
     if (!body.body) return kExitInvalidInput;
     auto field = std::make_shared<const DistanceField>(DistanceField::build(body.body->mesh));
-    setup.collision.bridgeCreases = args.flag("bridge-creases");
-    setup.colliders.push_back(sim::makeBodyCollider(field, setup.collision));
+    setup.colliders.push_back(sim::makeBodyCollider(field));
     // Pre-positioning (§3.5): on request, or when the document places no panel at all.
     if (args.flag("arrange") || sim::hasNoPlacement(doc)) {
       Diagnostics arrange;

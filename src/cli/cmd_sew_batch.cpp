@@ -106,7 +106,6 @@ int runSewBatch(const CommandArgs& argv) {
       {"max-frames", true, "frame limit, passed to sew"},
       {"method", true, "integrator, passed to sew"},
       {"arrange", false, "place the panels on arrangement cylinders around the body, passed to sew"},
-      {"bridge-creases", false, "bridge the body's creases too narrow for two layers of cloth, passed to sew"},
   };
   Args args(argv, specs);
   if (args.help()) {
@@ -150,7 +149,6 @@ int runSewBatch(const CommandArgs& argv) {
     for (const char* pass : {"body", "edge-length", "max-frames", "method"})
       if (const auto v = args.value(pass)) sew.insert(sew.end(), {std::string("--") + pass, *v});
     if (args.flag("arrange")) sew.push_back("--arrange");
-    if (args.flag("bridge-creases")) sew.push_back("--bridge-creases");
     job.steps.push_back(sew);
     if (args.flag("preview"))
       for (const char* view : {"front", "side"}) {

@@ -40,13 +40,6 @@ class DistanceField {
   /// Exact closest point on the mesh.
   Vec3 exactClosestPoint(const Vec3& p) const;
 
-  /// The body as a layer of cloth `radius` thick sees it: the morphological closing (a dilation by radius,
-  /// then an erosion by radius) of the solid. Creases narrower than 2·radius, such as an armpit where the
-  /// arm nearly touches the torso, are filled with a rounded bridge; elsewhere a distance changes by a small
-  /// fraction of a cell. Cloth cannot lie in a crease narrower than its own layers, and a collider that
-  /// asks it to pushes the sleeve and the bodice through each other. Exact queries still see the mesh.
-  DistanceField closed(double radius) const;
-
   bool empty() const { return values_.empty(); }
   double cellSize() const { return cell_; }
   Vec3 origin() const { return origin_; }                 ///< position of node (0, 0, 0)

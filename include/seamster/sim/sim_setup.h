@@ -66,9 +66,6 @@ struct CollisionSettings {
   double skinOffset = 3e-3;      ///< m kept between cloth and every collider surface
   bool selfCollision = true;     ///< cloth–cloth proximity between panels that can touch
   double clothThickness = 2e-3;  ///< m kept between two cloth layers
-  /// Bridge the body's creases narrower than two layers of cloth (2 · skinOffset + clothThickness), for a
-  /// body whose arms nearly touch its torso (body_collider.h). Off by default: it changes the body.
-  bool bridgeCreases = false;
 };
 
 struct StopSettings {
