@@ -48,7 +48,7 @@ StepReport XpbdIntegrator::step(ClothState& state, const StepInputs& in, double 
           const Vec3 n = d / len;
           const double wa = inverseMass_[a], wb = inverseMass_[b];
           if (wa + wb <= 0.0) continue;
-          // The update above multiplied through by k h² (so α̃ = 1/(k h²) and γ = d/(k h) need no division).
+          // xpbd.h's update multiplied through by k h², so α̃ = 1/(k h²) and γ = d/(k h) need no division.
           const double kh2 = p.stiffness * h * h, dh = p.damping * h;
           const double rate = n.dot((state.x[a] - previous_[a]) - (state.x[b] - previous_[b]));
           const double dl = -(kh2 * (len - p.rest) + lambda_[i] + dh * rate) / ((kh2 + dh) * (wa + wb) + 1.0);
