@@ -14,12 +14,12 @@ namespace {
 
 using namespace seamster;
 
-void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps) {
+void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps, bool untilSettled = false) {
   sim::SimSetup setup = bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true);
   setup.integrator = sim::defaultIntegratorSettings(kind);
   setup.integrator.substeps = substeps;
   setup.stop.maxFrames = 1000;
-  setup.stop.settleFraction = 0.0;  // run all 1000 frames
+  if (!untilSettled) setup.stop.settleFraction = 0.0;  // run all 1000 frames
   for (auto _ : state) {
     sim::Solver solver(setup);
     const sim::FramePtr f = solver.run();
@@ -46,8 +46,18 @@ void BM_TenPanelSkirt1000FramesImplicitEuler(benchmark::State& state) {
   runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)));
 }
 
+// What a user waits for: the same run stopped by the solver's settle test (at most 1000 frames).
+void BM_TenPanelSkirtUntilSettledXpbd(benchmark::State& state) {
+  runSkirt(state, sim::IntegratorKind::Xpbd, static_cast<int>(state.range(0)), true);
+}
+void BM_TenPanelSkirtUntilSettledImplicitEuler(benchmark::State& state) {
+  runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)), true);
+}
+
 BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirtUntilSettledXpbd)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirtUntilSettledImplicitEuler)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
