@@ -45,14 +45,6 @@ ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int ma
   pressed_.assign(static_cast<size_t>(nv), 0.0);
 }
 
-Vec3 ImplicitEulerIntegrator::filtered(int v, const Vec3& value) const {
-  switch (filterKind_[v]) {
-    case 1: return value - filterNormal_[v] * filterNormal_[v].dot(value);
-    case 2: return Vec3::Zero();
-    default: return value;
-  }
-}
-
 void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs& in, double h) {
   const SpringSet& sp = in.model.springs;
   // Per spring: force on a, ∂F_a/∂x_a, and its block h ∂F/∂v + h² ∂F/∂x (independent, so parallel).

@@ -18,7 +18,14 @@ class ImplicitEulerIntegrator {
  private:
   void assemble(const ClothState& state, const StepInputs& in, double h);
   void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool, bool filter = true) const;
-  Vec3 filtered(int v, const Vec3& value) const;
+  /// S applied to one vertex's component: the part a constraint leaves free (inline: CG's inner loops).
+  Vec3 filtered(int v, const Vec3& value) const {
+    switch (filterKind_[v]) {
+      case 1: return value - filterNormal_[v] * filterNormal_[v].dot(value);
+      case 2: return Vec3::Zero();
+      default: return value;
+    }
+  }
 
   int maxIterations_;
   double tolerance_;

@@ -67,17 +67,4 @@ void WorkerPool::parallelFor(int count, const std::function<void(int, int)>& bod
   body_ = nullptr;
 }
 
-double WorkerPool::parallelSum(int count, const std::function<double(int)>& term) {
-  const int chunks = (count + kChunk - 1) / kChunk;
-  partials_.assign(static_cast<size_t>(std::max(chunks, 0)), 0.0);
-  parallelFor(count, [&](int begin, int end) {
-    double s = 0.0;
-    for (int i = begin; i < end; ++i) s += term(i);
-    partials_[static_cast<size_t>(begin / kChunk)] = s;
-  });
-  double total = 0.0;
-  for (double p : partials_) total += p;
-  return total;
-}
-
 }  // namespace seamster::sim

@@ -4,7 +4,9 @@
 // bit-identical for any number of threads.
 #pragma once
 
+#include <algorithm>
 #include <condition_variable>
+#include <cstddef>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -24,8 +26,21 @@ class WorkerPool {
 
   /// Calls body(begin, end) for consecutive chunks covering [0, count), possibly on several threads.
   void parallelFor(int count, const std::function<void(int, int)>& body);
-  /// Σ term(i) over [0, count), summed per chunk and then over chunks in order (deterministic).
-  double parallelSum(int count, const std::function<double(int)>& term);
+  /// Σ term(i) over [0, count), summed per chunk and then over chunks in order (deterministic). A template,
+  /// so the term is inlined into the chunk's loop: CG calls it on every vertex three times an iteration.
+  template <class Term>
+  double parallelSum(int count, const Term& term) {
+    const int chunks = (count + kChunk - 1) / kChunk;
+    partials_.assign(static_cast<std::size_t>(std::max(chunks, 0)), 0.0);
+    parallelFor(count, [&](int begin, int end) {
+      double s = 0.0;
+      for (int i = begin; i < end; ++i) s += term(i);
+      partials_[static_cast<std::size_t>(begin / kChunk)] = s;
+    });
+    double total = 0.0;
+    for (double p : partials_) total += p;
+    return total;
+  }
 
  private:
   void workerLoop();
