@@ -10,11 +10,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "../../src/sim/cloth_model.h"
-#include "../../src/sim/seam_welds.h"
-#include "../../src/sim/self_collision.h"
-#include "../../src/sim/worker_pool.h"
+#include "cloth_model.h"
+#include "seam_welds.h"
+#include "self_collision.h"
 #include "sim_test_scenes.h"
+#include "worker_pool.h"
 
 namespace seamster::sim {
 namespace {
