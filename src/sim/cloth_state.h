@@ -21,6 +21,9 @@ struct ClothState {
 struct ContactSet {
   std::vector<char> touching;  ///< #V
   std::vector<Vec3> normal;    ///< #V, valid where touching
+  /// #V, where a touching vertex sits in a concave crease of the offset surface (an armpit, between arm and
+  /// torso): the unit normal of the other surface; zero elsewhere. See collider_response.h.
+  std::vector<Vec3> crease;
   /// #V normal velocity (m/s) the surface took from the vertex in the last step, by the constraint filter or
   /// by the projection out of the collider; Coulomb friction may remove up to μ times this tangentially.
   std::vector<double> pressed;

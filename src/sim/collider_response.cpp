@@ -7,6 +7,19 @@ namespace {
 
 // A vertex within this distance (m) beyond the offset surface counts as resting on it for the next step.
 constexpr double kContactSlack = 1e-4;
+// Two contact normals further apart than 60° belong to two sides of a crease, not to one curved surface:
+// a cloth vertex moves at most millimetres a step, over which a smooth offset surface turns by a few degrees.
+constexpr double kCreaseCosine = 0.5;
+// Pushes out of a collider per vertex and step: one on a smooth surface, a few in a crease.
+constexpr int kPushPasses = 4;
+
+// The other side of the crease a touching vertex sits in, given its normal now and at the last step (see
+// the header); zero when it rests on one surface.
+Vec3 creaseNormal(const Vec3& now, const Vec3& before, const Vec3& otherBefore) {
+  if (otherBefore.squaredNorm() > 0.0 && now.dot(otherBefore) < kCreaseCosine) return otherBefore;
+  if (now.dot(before) < kCreaseCosine) return before;
+  return Vec3::Zero();
+}
 
 }  // namespace
 
@@ -16,24 +29,37 @@ void respondToColliders(ClothState& state, const ClothModel& model, const std::v
                         const std::vector<char>& nearColliders, ContactSet& contacts, WorkerPool& pool) {
   pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {
+      const bool wasTouching = contacts.touching[v] != 0;
+      const Vec3 normalBefore = contacts.normal[v], creaseBefore = contacts.crease[v];
       contacts.touching[v] = 0;
+      contacts.crease[v] = Vec3::Zero();
       contacts.pressed[v] = filterPressed ? (*filterPressed)[v] : 0.0;
       if (pinned[v] || !nearColliders[v]) continue;
       for (const ColliderPtr& c : colliders) {
-        const SurfaceSample s = c->sample(state.x[v]);
+        SurfaceSample s = c->sample(state.x[v]);
         if (s.distance >= offset + kContactSlack) continue;
         contacts.touching[v] = 1;
-        contacts.normal[v] = s.normal;
+        Vec3 other = wasTouching ? creaseNormal(s.normal, normalBefore, creaseBefore) : Vec3::Zero();
         double removed = contacts.pressed[v];
-        if (s.distance < offset) {
+        // Out to the offset surface. In a crease the push out of one side goes into the other, so push
+        // again from there (alternating projections onto the two sides' half-spaces converge to the corner).
+        for (int pass = 0; pass < kPushPasses && s.distance < offset; ++pass) {
           state.x[v] += (offset - s.distance) * s.normal;
           removed += (offset - s.distance) / h;
+          const SurfaceSample after = c->sample(state.x[v]);
+          if (after.normal.dot(s.normal) < kCreaseCosine) other = s.normal;
+          s = after;
         }
+        if (other.dot(s.normal) >= kCreaseCosine) other = Vec3::Zero();
+        contacts.normal[v] = s.normal;
+        contacts.crease[v] = other;
         Vec3& vel = state.v[v];
-        const double vn = vel.dot(s.normal);
-        if (vn < 0.0) {
-          vel -= vn * s.normal;
-          removed += -vn;
+        for (const Vec3& n : {s.normal, contacts.crease[v]}) {
+          const double vn = vel.dot(n);
+          if (vn < 0.0) {
+            vel -= vn * n;
+            removed += -vn;
+          }
         }
         const Vec3 tangential = vel - vel.dot(s.normal) * s.normal;
         const double speed = tangential.norm();

@@ -1,6 +1,16 @@
 // Cloth against colliders (body, table, cylinder ...): a vertex closer than the skin offset is put back
 // on the offset surface, its inward normal velocity removed, and Coulomb friction takes up to μ times the
 // removed normal velocity off its tangential velocity (Bridson, Fedkiw & Anderson 2002 §7.2).
+//
+// Creases: where two parts of a body nearly touch (an armpit), the offset surface has a concave edge and
+// the distance field's nearest surface, hence its normal, flips between the two sides from one step to the
+// next. A vertex held there by one normal at a time is pushed out of one side into the other, every step,
+// and the surrounding cloth rings at two steps a period (measured on the GarmentCode hoody: normals
+// (−0.67, −0.73, −0.15) and (0.60, −0.75, −0.28) alternating, 1–4 mm pushes, and 4 % of the garment never
+// settling). So a touching vertex whose normal turns by more than 60° between steps keeps the other
+// side's normal as a second constraint (ContactSet::crease) for as long as it stays in contact: both
+// inward velocities are removed, and implicit Euler's filter holds both (Baraff & Witkin 1998 §5.3, the
+// two-constraint filter I − ppᵀ − qqᵀ).
 #pragma once
 
 #include <vector>

@@ -10,29 +10,11 @@ ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int ma
     : maxIterations_(std::max(1, maxIterations)), tolerance_(tolerance) {
   const int nv = model.vertexCount();
   const SpringSet& sp = model.springs;
-  // Columns of row r: the other ends of r's springs, ascending and unique.
-  std::vector<std::vector<int>> columns(static_cast<size_t>(nv));
-  for (int i = 0; i < sp.size(); ++i) {
-    columns[sp.a[i]].push_back(sp.b[i]);
-    columns[sp.b[i]].push_back(sp.a[i]);
-  }
+  // Row r's off-diagonal entries are its incident springs in their fixed order, each with its other end.
   rowStart_.assign(static_cast<size_t>(nv) + 1, 0);
   for (int r = 0; r < nv; ++r) {
-    auto& c = columns[r];
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-    rowStart_[r + 1] = rowStart_[r] + static_cast<int>(c.size());
-    column_.insert(column_.end(), c.begin(), c.end());
-  }
-  auto slot = [&](int row, int col) {
-    const auto first = column_.begin() + rowStart_[row], last = column_.begin() + rowStart_[row + 1];
-    return static_cast<int>(std::lower_bound(first, last, col) - column_.begin());
-  };
-  slotInA_.resize(static_cast<size_t>(sp.size()));
-  slotInB_.resize(static_cast<size_t>(sp.size()));
-  for (int i = 0; i < sp.size(); ++i) {
-    slotInA_[i] = slot(sp.a[i], sp.b[i]);
-    slotInB_[i] = slot(sp.b[i], sp.a[i]);
+    rowStart_[r + 1] = rowStart_[r] + static_cast<int>(model.incident[r].size());
+    for (int i : model.incident[r]) column_.push_back(sp.a[i] == r ? sp.b[i] : sp.a[i]);
   }
   springForce_.resize(static_cast<size_t>(sp.size()));
   springDx_.resize(static_cast<size_t>(sp.size()));
@@ -40,39 +22,40 @@ ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int ma
   diagonal_.resize(static_cast<size_t>(nv));
   preconditioner_.resize(static_cast<size_t>(nv));
   offDiagonal_.resize(column_.size());
-  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &filterNormal_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
+  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &filterNormal_, &filterSecond_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
   filterKind_.assign(static_cast<size_t>(nv), 0);
   pressed_.assign(static_cast<size_t>(nv), 0.0);
 }
 
 void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs& in, double h) {
   const SpringSet& sp = in.model.springs;
-  // Per spring: force on a, ∂F_a/∂x_a, and its block h ∂F/∂v + h² ∂F/∂x (independent, so parallel).
+  // Per spring: force on a, ∂F_a/∂x_a, and its block B = h ∂F/∂v + h² ∂F/∂x (independent, so parallel).
   in.pool.parallelFor(sp.size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const int a = sp.a[i], b = sp.b[i];
       const SpringParameters& p = sp.params[i];
       springForce_[i] = springForce(p, state.x[a], state.x[b], state.v[a], state.v[b]);
       springDx_[i] = springPositionJacobian(p, state.x[a], state.x[b]);
-      springBlock_[i] = h * springVelocityJacobian(p, state.x[a], state.x[b]) + h * h * springDx_[i];
+      springBlock_[i] = springVelocityJacobian(p, state.x[a], state.x[b]).combinedWith(h, springDx_[i], h * h);
     }
   });
   // Per row, gathered in the fixed order of the incident-spring list (deterministic, race-free):
-  //   A_rr = m_r (1 + h·drag) I − Σ block,  A_ro = + block,  b_r = h (f_r + h Σ ∂F/∂x (v_r − v_o)).
+  //   A_rr = m_r (1 + h·drag) I − Σ B,  A_ro = + B,  b_r = h (f_r + h Σ ∂F/∂x (v_r − v_o)).
   in.pool.parallelFor(in.model.vertexCount(), [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
       const double m = in.model.mass[r];
       Mat3 diag = m * (1.0 + h * in.airDrag) * Mat3::Identity();
-      for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) offDiagonal_[k].setZero();
       Vec3 force = m * (in.gravity - in.airDrag * state.v[r]);
       Vec3 stiffnessTimesV = Vec3::Zero();
+      int k = rowStart_[r];
       for (int i : in.model.incident[r]) {
         const bool isA = sp.a[i] == r;
-        const int other = isA ? sp.b[i] : sp.a[i];
-        diag -= springBlock_[i];
-        offDiagonal_[isA ? slotInA_[i] : slotInB_[i]] += springBlock_[i];
+        const int other = column_[k];
+        offDiagonal_[k] = springBlock_[i];
+        diag -= springBlock_[i].matrix();
         force += isA ? springForce_[i] : Vec3(-springForce_[i]);
         stiffnessTimesV += springDx_[i] * (state.v[r] - state.v[other]);
+        ++k;
       }
       diagonal_[r] = diag;
       preconditioner_[r] = diag.inverse();
@@ -82,10 +65,25 @@ void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs
       pressed_[r] = 0.0;
       if (in.pinned[r]) {
         filterKind_[r] = 2;
-      } else if (in.contacts.touching[r] && force.dot(in.contacts.normal[r]) < 0.0) {
-        filterKind_[r] = 1;
-        filterNormal_[r] = in.contacts.normal[r];
-        pressed_[r] = -h * force.dot(in.contacts.normal[r]) / m;
+      } else if (in.contacts.touching[r]) {
+        // Each surface the force presses the vertex into holds it: one, or both sides of a crease.
+        Vec3 held[2];
+        int count = 0;
+        for (const Vec3& n : {in.contacts.normal[r], in.contacts.crease[r]}) {
+          const double into = force.dot(n);
+          if (!(into < 0.0)) continue;
+          pressed_[r] += -h * into / m;
+          held[count++] = n;
+        }
+        if (count == 2) {  // orthonormalise the second: the filter is I − ppᵀ − qqᵀ
+          const Vec3 q = held[1] - held[0] * held[0].dot(held[1]);
+          count = q.norm() > 1e-6 ? 2 : 1;
+          if (count == 2) filterSecond_[r] = q.normalized();
+        }
+        if (count > 0) {
+          filterKind_[r] = count == 2 ? 3 : 1;
+          filterNormal_[r] = held[0];
+        }
       }
     }
   });
@@ -115,6 +113,10 @@ StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in
       switch (filterKind_[v]) {
         case 1: dv_[v] = -filterNormal_[v] * filterNormal_[v].dot(state.v[v]); break;
         case 2: dv_[v] = -state.v[v]; break;
+        case 3:
+          dv_[v] = -filterNormal_[v] * filterNormal_[v].dot(state.v[v]) -
+                   filterSecond_[v] * filterSecond_[v].dot(state.v[v]);
+          break;
         default: dv_[v] = Vec3::Zero();
       }
     }

@@ -23,23 +23,24 @@ class ImplicitEulerIntegrator {
     switch (filterKind_[v]) {
       case 1: return value - filterNormal_[v] * filterNormal_[v].dot(value);
       case 2: return Vec3::Zero();
+      case 3:
+        return value - filterNormal_[v] * filterNormal_[v].dot(value) - filterSecond_[v] * filterSecond_[v].dot(value);
       default: return value;
     }
   }
 
   int maxIterations_;
   double tolerance_;
-  // Sparsity: per row, the columns of its off-diagonal blocks; per spring, the slot of (a,b) in row a and of
-  // (b,a) in row b.
+  // Sparsity: per row, one off-diagonal entry per incident spring (in ClothModel::incident's order), each
+  // with the spring's other end. Two springs between the same pair stay two entries: each keeps its form.
   std::vector<int> rowStart_, column_;
-  std::vector<int> slotInA_, slotInB_;
   // Per step.
   std::vector<Vec3> springForce_;
-  std::vector<Mat3> springDx_, springBlock_;
-  std::vector<Mat3> diagonal_, offDiagonal_, preconditioner_;
+  std::vector<SpringBlock> springDx_, springBlock_, offDiagonal_;
+  std::vector<Mat3> diagonal_, preconditioner_;
   std::vector<Vec3> rhs_, dv_, r_, c_, q_, s_;
-  std::vector<char> filterKind_;  ///< 0 free, 1 normal constrained, 2 fixed
-  std::vector<Vec3> filterNormal_;
+  std::vector<char> filterKind_;  ///< 0 free, 1 normal constrained, 2 fixed, 3 both normals of a crease
+  std::vector<Vec3> filterNormal_, filterSecond_;  ///< the held directions (orthonormal for kind 3)
   std::vector<double> pressed_;  ///< the normal velocity each filtered contact was denied this step
 
  public:

@@ -71,6 +71,7 @@ class SolverState {
     for (int v : setup.pinned) pinned[v] = 1;
     contacts.touching.assign(static_cast<size_t>(nv), 0);
     contacts.normal.assign(static_cast<size_t>(nv), Vec3::UnitY());
+    contacts.crease.assign(static_cast<size_t>(nv), Vec3::Zero());
     contacts.pressed.assign(static_cast<size_t>(nv), 0.0);
     if (setup.integrator.kind == IntegratorKind::ImplicitEuler)
       implicit.emplace(model, setup.integrator.iterations, setup.integrator.tolerance);

@@ -25,22 +25,19 @@ double springEnergy(const SpringParameters& s, const Vec3& xa, const Vec3& xb) {
   return 0.5 * s.stiffness * stretch * stretch;
 }
 
-Mat3 springPositionJacobian(const SpringParameters& s, const Vec3& xa, const Vec3& xb) {
+SpringBlock springPositionJacobian(const SpringParameters& s, const Vec3& xa, const Vec3& xb) {
   const Vec3 d = xa - xb;
   const double len = d.norm();
-  if (len < kDegenerateLength) return -s.stiffness * Mat3::Identity();
-  const Vec3 u = d / len;
-  const Mat3 uu = u * u.transpose();
+  if (len < kDegenerateLength) return {Vec3::UnitX(), -s.stiffness, -s.stiffness};
   const double transverse = std::max(0.0, 1.0 - s.rest / len);
-  return -s.stiffness * (uu + transverse * (Mat3::Identity() - uu));
+  return {d / len, -s.stiffness, -s.stiffness * transverse};
 }
 
-Mat3 springVelocityJacobian(const SpringParameters& s, const Vec3& xa, const Vec3& xb) {
+SpringBlock springVelocityJacobian(const SpringParameters& s, const Vec3& xa, const Vec3& xb) {
   const Vec3 d = xa - xb;
   const double len = d.norm();
-  if (len < kDegenerateLength) return -s.damping * Mat3::Identity();
-  const Vec3 u = d / len;
-  return -s.damping * u * u.transpose();
+  if (len < kDegenerateLength) return {Vec3::UnitX(), -s.damping, -s.damping};
+  return {d / len, -s.damping, 0.0};
 }
 
 double unfoldedOppositeDistance(const Vec2& p10, const Vec2& p11, const Vec2& p12, const Vec2& p20, const Vec2& p21,

@@ -1,9 +1,9 @@
 // Issue #6's drape acceptance on patterns nobody in this project wrote: each shared GarmentCode pattern,
 // meshed at 20 mm, sewn with the defaults (implicit Euler, five-spring sewing, the zipper) onto the body it
 // was made for, mean_all.obj. Every seam must close (gap ≤ 2 mm), nothing may be inside the body and strain
-// p95 must stay within 3 %. The flare skirt, the hoody and the t-shirt also settle with at most 20
-// self-intersecting triangle pairs; the shirt does not yet (its armpits keep moving, 31 pairs intersect
-// there: docs/performance.md), so for it the test asserts only that it runs to the frame limit unharmed.
+// p95 must stay within 3 %, and each must settle. The flare skirt, the hoody and the t-shirt also have at most
+// 20 self-intersecting triangle pairs; the shirt does not yet (about 30 pairs, in its armpits, where
+// mean_all's arm nearly touches its torso: docs/performance.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,7 +35,7 @@ std::shared_ptr<const DistanceField> meanBody() {
 
 struct Drape {
   const char* file;
-  bool settles;  ///< also settled, with at most 20 self-intersecting triangle pairs
+  bool untangled;  ///< at most 20 self-intersecting triangle pairs
 };
 
 void PrintTo(const Drape& drape, std::ostream* out) { *out << drape.file; }  // names it in gtest's output
@@ -57,11 +57,9 @@ TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
   Solver solver(s);
   const FramePtr f = solver.run();
   const GarmentMeasures m = measureGarment(solver, *f);
-  if (GetParam().settles) {
-    EXPECT_EQ(f->status, SimStatus::Settled) << "after " << f->frame << " frames";
+  EXPECT_EQ(f->status, SimStatus::Settled) << "after " << f->frame << " frames";
+  if (GetParam().untangled) {
     EXPECT_LE(m.selfIntersections, 20);
-  } else {
-    EXPECT_NE(f->status, SimStatus::Failed);
   }
   EXPECT_EQ(m.openSeamPairs, 0);
   EXPECT_LE(m.seamGapMax, 2e-3);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 
 #include "seamster/sim/solver.h"
 #include "sim_test_scenes.h"
@@ -50,6 +51,32 @@ TEST_P(BothIntegrators, ClothDroppedOnATableComesToRestAtTheSkinOffset) {
   EXPECT_EQ(f->status, SimStatus::Settled) << toString(f->status);
   for (const Vec3& p : f->positions) EXPECT_NEAR(p.y(), s.collision.skinOffset, 0.2e-3);
   EXPECT_TRUE(solver.warnings().empty());
+}
+
+// A steep V-shaped valley y = 1.7 |x| (the union of two half-spaces, solid below): its distance is that of the
+// nearer side, so along the valley floor the normal flips between (±1.7, 1, 0)/|·|, 120° apart, as a body's
+// distance field does in an armpit. Cloth lying in the valley must come to rest there with no vertex inside
+// either side's offset: pushed out of one side alone, a vertex in the crease lands inside the other.
+class Valley : public Collider {
+ public:
+  static constexpr double kSteep = 1.7;
+  SurfaceSample sample(const Vec3& p) const override {
+    const Vec3 left = Vec3(-kSteep, 1, 0).normalized(), right = Vec3(kSteep, 1, 0).normalized();
+    const double dl = p.dot(left), dr = p.dot(right);
+    return dl < dr ? SurfaceSample{dl, left} : SurfaceSample{dr, right};
+  }
+};
+
+TEST_P(BothIntegrators, ClothInAValleyComesToRestAcrossItsCrease) {
+  SimSetup s = withIntegrator(gridSetup(12, 6, 0.02, 0.2), GetParam());
+  for (Vec3& x : s.positions) x.x() -= 0.12;  // centred over the crease at x = 0
+  s.colliders.push_back(std::make_shared<Valley>());
+  s.stop.maxFrames = 300;
+  Solver solver(s);
+  const FramePtr f = solver.run();
+  EXPECT_EQ(f->status, SimStatus::Settled) << "after " << f->frame << " frames";
+  const Valley valley;
+  for (const Vec3& p : f->positions) EXPECT_GT(valley.sample(p).distance, s.collision.skinOffset - 0.2e-3);
 }
 
 TEST_P(BothIntegrators, TwoPanelsInAPlaneSewShut) {
@@ -128,7 +155,7 @@ TEST(Determinism, GoldenHashOfAShortSewingRun) {
   SimSetup s = twoPanelSetup(5, 4, 0.03, 0.05);
   s.stop.maxFrames = 10;
   const FramePtr f = Solver(s).run();
-  EXPECT_EQ(positionHash(f->positions), 1399207117399381306ULL) << std::hex << positionHash(f->positions);
+  EXPECT_EQ(positionHash(f->positions), 16015332771817196132ULL) << std::hex << positionHash(f->positions);
 }
 
 }  // namespace

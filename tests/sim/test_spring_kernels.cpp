@@ -29,7 +29,7 @@ TEST(SpringKernels, DampingActsAlongTheSpringOnly) {
 TEST(SpringKernels, PositionJacobianMatchesCentralDifferencesWhenStretched) {
   const SpringParameters s{0.02, 800.0, 0.0};
   const Vec3 xa(0.021, 0.013, -0.004), xb(-0.002, 0.001, 0.003);
-  const Mat3 J = springPositionJacobian(s, xa, xb);
+  const Mat3 J = springPositionJacobian(s, xa, xb).matrix();
   const double eps = 1e-7;
   for (int c = 0; c < 3; ++c) {
     Vec3 dp = Vec3::Zero();
@@ -42,9 +42,22 @@ TEST(SpringKernels, PositionJacobianMatchesCentralDifferencesWhenStretched) {
 
 TEST(SpringKernels, CompressedJacobianIsNegativeSemidefinite) {
   const SpringParameters s{0.05, 800.0, 0.0};
-  const Mat3 J = springPositionJacobian(s, Vec3(0.01, 0.002, 0), Vec3::Zero());
+  const Mat3 J = springPositionJacobian(s, Vec3(0.01, 0.002, 0), Vec3::Zero()).matrix();
   Eigen::SelfAdjointEigenSolver<Mat3> eig(J);
   EXPECT_LE(eig.eigenvalues().maxCoeff(), 1e-9);
+}
+
+TEST(SpringKernels, BlockProductEqualsItsMatrixProduct) {
+  // Implicit Euler multiplies with the five-number form; it must be the 3x3 block it stands for.
+  const SpringParameters s{0.02, 800.0, 3.0};
+  const Vec3 xa(0.021, 0.013, -0.004), xb(-0.002, 0.001, 0.003), p(0.3, -1.2, 0.7);
+  const double h = 1.0 / 60.0;
+  const SpringBlock dx = springPositionJacobian(s, xa, xb), dv = springVelocityJacobian(s, xa, xb);
+  const SpringBlock step = dv.combinedWith(h, dx, h * h);
+  const Mat3 expected = h * dv.matrix() + h * h * dx.matrix();
+  EXPECT_NEAR((step * p - expected * p).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((step.matrix() - expected).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((dx.matrix() - dx.matrix().transpose()).norm(), 0.0, 0.0);  // symmetric, as CG needs
 }
 
 TEST(SpringKernels, UnfoldedDistanceOfTwoRightTrianglesIsTheSquaresDiagonal) {
