@@ -12,6 +12,10 @@ constexpr double kContactSlack = 1e-4;
 constexpr double kCreaseCosine = 0.5;
 // Pushes out of a collider per vertex and step: one on a smooth surface, a few in a crease.
 constexpr int kPushPasses = 4;
+// Start-up: translations tried per panel, and how squarely a vertex inside must face the panel's push
+// direction to set its length (cos 60°).
+constexpr int kPanelPushPasses = 8;
+constexpr double kFacingCosine = 0.5;
 
 // The other side of the crease a touching vertex sits in, given its normal now and at the last step (see
 // the header); zero when it rests on one surface.
@@ -88,18 +92,62 @@ void nearColliderMask(const ClothState& state, const std::vector<ColliderPtr>& c
   });
 }
 
-PushOut pushOutOfColliders(std::vector<Vec3>& positions, const std::vector<ColliderPtr>& colliders, double offset) {
+PushOut pushOutOfColliders(std::vector<Vec3>& positions, const std::vector<int>& panelOf,
+                           const std::vector<ColliderPtr>& colliders, double offset) {
   PushOut out;
-  for (Vec3& p : positions) {
-    bool moved = false;
+  // Deepest collider sample of a point inside some offset surface (distance < offset), if any.
+  const auto deepest = [&](const Vec3& p, SurfaceSample& inside) {
+    bool found = false;
     for (const ColliderPtr& c : colliders) {
       const SurfaceSample s = c->sample(p);
-      if (s.distance >= offset) continue;
-      out.maxDepth = std::max(out.maxDepth, offset - s.distance);
-      p += (offset - s.distance) * s.normal;
-      moved = true;
+      if (s.distance < offset && (!found || s.distance < inside.distance)) {
+        inside = s;
+        found = true;
+      }
     }
-    out.vertices += moved ? 1 : 0;
+    return found;
+  };
+  for (const Vec3& p : positions) {
+    SurfaceSample s;
+    if (!deepest(p, s)) continue;
+    ++out.vertices;
+    out.maxDepth = std::max(out.maxDepth, offset - s.distance);
+  }
+  if (out.vertices == 0) return out;
+  const int panels = panelOf.empty() ? 0 : *std::max_element(panelOf.begin(), panelOf.end()) + 1;
+  for (int panel = 0; panel < panels; ++panel) {
+    Vec3 moved = Vec3::Zero();
+    for (int pass = 0; pass < kPanelPushPasses; ++pass) {
+      Vec3 direction = Vec3::Zero();
+      std::vector<SurfaceSample> inside;
+      for (size_t v = 0; v < positions.size(); ++v) {
+        SurfaceSample s;
+        if (panelOf[v] == panel && deepest(positions[v], s)) {
+          direction += (offset - s.distance) * s.normal;
+          inside.push_back(s);
+        }
+      }
+      if (inside.empty() || !(direction.norm() > 0.0)) break;
+      direction.normalize();
+      // Far enough along `direction` that the deepest vertex would clear its surface, were it flat; vertices
+      // facing away from the direction (a panel astride a limb) are left to the per-vertex push below.
+      double step = 0.0;
+      for (const SurfaceSample& s : inside) {
+        const double along = s.normal.dot(direction);
+        if (along > kFacingCosine) step = std::max(step, (offset - s.distance) / along);
+      }
+      if (!(step > 0.0)) break;
+      for (size_t v = 0; v < positions.size(); ++v)
+        if (panelOf[v] == panel) positions[v] += step * direction;
+      moved += step * direction;
+    }
+    out.maxPanelMove = std::max(out.maxPanelMove, moved.norm());
+  }
+  for (Vec3& p : positions) {
+    for (const ColliderPtr& c : colliders) {
+      const SurfaceSample s = c->sample(p);
+      if (s.distance < offset) p += (offset - s.distance) * s.normal;
+    }
   }
   return out;
 }

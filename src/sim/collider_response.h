@@ -38,12 +38,19 @@ void respondToColliders(ClothState& state, const ClothModel& model, const std::v
 void nearColliderMask(const ClothState& state, const std::vector<ColliderPtr>& colliders, double offset,
                       double frameTime, std::vector<char>& near, WorkerPool& pool);
 
-/// Before the first step: moves every vertex lying inside a collider's offset surface out along the
-/// gradient. Returns how many moved and the deepest penetration (m).
+/// Before the first step (issue item 5: "push panels out"): each panel with a vertex inside a collider's
+/// offset surface is moved out whole, by translations along the mean outward normal of its vertices inside,
+/// so it starts unstrained; a vertex still inside after that (a panel wrapped around a limb) is moved out
+/// alone along the gradient. Pushing only the vertices inside bent a flat panel around the body before the
+/// first step: the GarmentCode flare skirt started with 390 vertices up to 25 mm inside mean_all, 21 J of
+/// stretch, and sprang through its other panels in the first frames (445 intersecting triangle pairs at
+/// frame 10). Returns how many vertices were inside, the deepest (m) and the longest panel move (m).
 struct PushOut {
   int vertices = 0;
   double maxDepth = 0.0;
+  double maxPanelMove = 0.0;
 };
-PushOut pushOutOfColliders(std::vector<Vec3>& positions, const std::vector<ColliderPtr>& colliders, double offset);
+PushOut pushOutOfColliders(std::vector<Vec3>& positions, const std::vector<int>& panelOf,
+                           const std::vector<ColliderPtr>& colliders, double offset);
 
 }  // namespace seamster::sim

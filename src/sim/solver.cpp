@@ -116,21 +116,43 @@ class SolverState {
   // XPBD's twenty substeps): cloth in a drape moves a few millimetres in that time, about the layer
   // thickness, and the spatial hash is the dearest part of a step. Once a frame let the flare skirt's
   // front and back pass through each other where they flare at the side seams (docs/performance.md).
-  void timeStep(double h, const Vec3& gravity, bool proximityPass) {
+  void timeStep(double h, const Vec3& gravity, bool proximityPass, bool sewing) {
     const StepInputs in{model, pinned, contacts, gravity, setup.integrator.airDrag, pool};
     const std::vector<double>* filterPressed = nullptr;
+    const std::vector<Vec3> start = sewing ? state.x : std::vector<Vec3>{};
     if (implicit) {
       implicit->step(state, in, h);
       filterPressed = &implicit->pressed();
     } else {
       xpbd->step(state, in, h);
     }
+    if (sewing) limitSewingSpeed(start, h);
     if (setup.collision.selfCollision && proximityPass) selfCollision.resolve(state, welds, pool);
     respondToColliders(state, model, setup.colliders, setup.collision.skinOffset, h, pinned, filterPressed,
                        xpbd.has_value(), nearColliders, contacts, pool);
     welds.holdZipped(model.seamPairs, state, model.mass, pinned);
     welds.snap(model.seamPairs, state.x, setup.sewing.snapDistance);
     welds.enforce(state, model.mass, pinned);
+  }
+
+  // While sewing, panels cross the gaps between them (up to 26 cm on the GarmentCode flare skirt) at up to
+  // a metre a second, 15 mm between two proximity passes: far more than the 2 mm thickness that discrete
+  // proximity can catch, so side panels tunnelled through each other where they met (166 intersecting
+  // pairs by frame 30 on the flare skirt at 10 mm, even at 8 steps a frame). Sewing without gravity has no
+  // motion worth keeping, only a closed seam to reach, so no vertex moves more than the thickness per
+  // proximity interval; the sewing springs still decide where it goes.
+  void limitSewingSpeed(const std::vector<Vec3>& start, double h) {
+    const double limit = setup.collision.clothThickness / kProximityInterval;
+    double fastest = 0.0;
+    for (int v = 0; v < model.vertexCount(); ++v) fastest = std::max(fastest, (state.x[v] - start[v]).norm() / h);
+    if (!(fastest > limit)) return;
+    const double scale = limit / fastest;
+    pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
+      for (int v = begin; v < end; ++v) {
+        state.x[v] = start[v] + (state.x[v] - start[v]) * scale;
+        state.v[v] *= scale;
+      }
+    });
   }
 
   FrameMeasures measure(const std::vector<Vec3>& previous) const {
@@ -168,11 +190,13 @@ Solver::Solver(SimSetup setup) {
   validate(setup);
   state_ = std::make_unique<SolverState>(std::move(setup));
   SolverState& s = *state_;
-  const PushOut pushed = pushOutOfColliders(s.state.x, s.setup.colliders, s.setup.collision.skinOffset);
+  const PushOut pushed =
+      pushOutOfColliders(s.state.x, s.setup.panelOf, s.setup.colliders, s.setup.collision.skinOffset);
   if (pushed.vertices > 0) {
     std::ostringstream msg;
     msg << pushed.vertices << " vertices started inside a collider (deepest " << pushed.maxDepth * 1e3
-        << " mm) and were pushed out before the first step";
+        << " mm); their panels were moved out before the first step (up to " << pushed.maxPanelMove * 1e3
+        << " mm)";
     warnings_.push_back(msg.str());
   }
   if (s.model.skippedSewingEdges > 0)
@@ -228,7 +252,7 @@ FramePtr Solver::step() {
                      s.nearColliders, s.pool);
     const int proximityEvery = std::max(1, static_cast<int>(kProximityInterval / h + 1e-9));
     for (int k = 0; k < s.substeps; ++k) {
-      s.timeStep(h, gravity, (k + 1) % proximityEvery == 0 || k + 1 == s.substeps);
+      s.timeStep(h, gravity, (k + 1) % proximityEvery == 0 || k + 1 == s.substeps, sewing);
       ++steps;
       if (efficiency < 0 && s.meanGap() < kEfficiencyFraction * s.startGap) efficiency = steps;
     }

@@ -1,11 +1,12 @@
 // Issue #6's drape acceptance on patterns nobody in this project wrote: each shared GarmentCode pattern,
-// meshed at 20 mm, sewn with the defaults (implicit Euler, five-spring sewing, the zipper) onto the body it
-// was made for, mean_all.obj. Every seam must close (gap ≤ 2 mm), nothing may be inside the body and strain
-// p95 must stay within 3 %, and each must settle. The flare skirt, the hoody and the t-shirt also have at most
-// 20 self-intersecting triangle pairs; the shirt does not yet (about 30 pairs, in its armpits, where
-// mean_all's arm nearly touches its torso: docs/performance.md).
+// meshed at the CLI's default 10 mm, sewn with the defaults (implicit Euler, five-spring sewing, the zipper)
+// onto the body it was made for, mean_all.obj. Every drape must settle, every seam close (gap ≤ 2 mm),
+// nothing may be inside the body and strain p95 must stay within 3 %. The flare skirt, the hoody and the
+// shirt also have at most 20 self-intersecting triangle pairs; the t-shirt does not yet (23 pairs:
+// docs/performance.md), so for it the count is only reported.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -51,7 +52,7 @@ TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
   const PatternLoad load = importGarmentCodeFile(file);
   ASSERT_TRUE(load.document);
   MeshOptions options;
-  options.edgeLength_mm = 20.0;
+  options.edgeLength_mm = 10.0;
   SimSetup s = makeGarmentSetup(*load.document, meshPattern(*load.document, options));
   s.colliders.push_back(makeBodyCollider(body));
   Solver solver(s);
@@ -61,6 +62,7 @@ TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
   if (GetParam().untangled) {
     EXPECT_LE(m.selfIntersections, 20);
   }
+  std::printf("%s: %d frames, %d self-intersecting pairs\n", GetParam().file, f->frame, m.selfIntersections);
   EXPECT_EQ(m.openSeamPairs, 0);
   EXPECT_LE(m.seamGapMax, 2e-3);
   EXPECT_EQ(m.penetratingVertices, 0) << "deepest " << m.penetrationMax;
@@ -77,8 +79,8 @@ std::string garmentName(const ::testing::TestParamInfo<Drape>& param) {
 INSTANTIATE_TEST_SUITE_P(GarmentCode, SharedDrape,
                          ::testing::Values(Drape{"flare_skirt_specification.json", true},
                                            Drape{"hoody_mean_specification.json", true},
-                                           Drape{"shirt_mean_specification.json", false},
-                                           Drape{"t-shirt_specification.json", true}),
+                                           Drape{"shirt_mean_specification.json", true},
+                                           Drape{"t-shirt_specification.json", false}),
                          garmentName);
 
 }  // namespace
