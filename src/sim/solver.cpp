@@ -140,7 +140,8 @@ class SolverState {
   // proximity can catch, so side panels tunnelled through each other where they met (166 intersecting
   // pairs by frame 30 on the flare skirt at 10 mm, even at 8 steps a frame). Sewing without gravity has no
   // motion worth keeping, only a closed seam to reach, so no vertex moves more than the thickness per
-  // proximity interval; the sewing springs still decide where it goes.
+  // proximity interval; the sewing springs still decide where it goes. Its cost: sewing takes longer and
+  // loses the panels' momentum, which XPBD at one sweep a substep answers with stretch (docs/solver.md).
   void limitSewingSpeed(const std::vector<Vec3>& start, double h) {
     const double limit = setup.collision.clothThickness / kProximityInterval;
     double fastest = 0.0;
