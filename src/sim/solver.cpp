@@ -28,6 +28,11 @@ constexpr int kMinDrapingFrames = 3;
 constexpr double kEfficiencyFraction = 0.04;
 // Simulated time between two cloth–cloth proximity passes, s (see SolverState::timeStep).
 constexpr double kProximityInterval = 1.0 / 60.0;
+// The sewing ramp's clock runs at the pace limitSewingSpeed lets the cloth move, but never slower than this
+// (frames of ramp per frame): a few vertices held to the limit (a seam end yanked shut, a swinging sleeve)
+// must not stall the stiffening of every other seam (at 0 the GarmentCode shirt left 129 pairs open after
+// 240 frames of sewing; docs/solver.md, "Sewing speed").
+constexpr double kRampPaceFloor = 0.5;
 
 void validate(const SimSetup& s) {
   const int nv = s.vertexCount();
@@ -91,6 +96,8 @@ class SolverState {
   std::optional<XpbdIntegrator> xpbd;
   int substeps;
   int drapingFrames = 0;
+  double rampClock = 0.0;  ///< frames of the sewing ramp gone by: fewer than frames while sewing is slowed
+  double paceSum = 0.0;    ///< this frame's sum over its steps of the motion limitSewingSpeed kept (1 = all)
   double startGap = 0.0;
   std::vector<Solver::EdgeRest> edges;
   std::vector<char> nearColliders;  ///< this frame's vertices within reach of a collider
@@ -140,14 +147,20 @@ class SolverState {
   // proximity can catch, so side panels tunnelled through each other where they met (166 intersecting
   // pairs by frame 30 on the flare skirt at 10 mm, even at 8 steps a frame). Sewing without gravity has no
   // motion worth keeping, only a closed seam to reach, so no vertex moves more than the thickness per
-  // proximity interval; the sewing springs still decide where it goes. Its cost: sewing takes longer and
-  // loses the panels' momentum, which XPBD at one sweep a substep answers with stretch (docs/solver.md).
+  // proximity interval; the sewing springs still decide where it goes. The ramp's clock then slows by the
+  // same factor (rampClock): springs stiffened faster than the panels may follow only store their pull as
+  // stretch, which the slowed panels' lost momentum cannot relieve (XPBD at one sweep a substep: 552 J and
+  // 1,112 crossed pairs on the two-panel skirt; docs/solver.md).
   void limitSewingSpeed(const std::vector<Vec3>& start, double h) {
     const double limit = setup.collision.clothThickness / kProximityInterval;
     double fastest = 0.0;
     for (int v = 0; v < model.vertexCount(); ++v) fastest = std::max(fastest, (state.x[v] - start[v]).norm() / h);
-    if (!(fastest > limit)) return;
+    if (!(fastest > limit)) {
+      paceSum += 1.0;
+      return;
+    }
     const double scale = limit / fastest;
+    paceSum += scale;
     pool.parallelFor(model.vertexCount(), [&](int begin, int end) {
       for (int v = begin; v < end; ++v) {
         state.x[v] = start[v] + (state.x[v] - start[v]) * scale;
@@ -233,7 +246,7 @@ FramePtr Solver::step() {
   auto next = std::make_shared<SimFrame>(last);
   const bool sewing = last.phase == SimPhase::Sewing;
   const Vec3 gravity = sewing && !s.setup.sewing.gravityWhileSewing ? Vec3::Zero() : s.setup.gravity;
-  const double multiple = s.setup.sewing.schedule.stiffnessAt(sewing ? last.frame : s.setup.sewing.schedule.rampFrames);
+  const double multiple = s.setup.sewing.schedule.stiffnessAt(sewing ? s.rampClock : s.setup.sewing.schedule.rampFrames);
   applySewingStiffness(s.model, multiple, s.setup.sewing.dampingRatio);
   for (const FlatteningSpring& f : s.model.flatteningSprings)
     if (s.welds.welded(f.pairs[0], f.pairs[1]) && s.welds.welded(f.pairs[2], f.pairs[3]))
@@ -247,6 +260,7 @@ FramePtr Solver::step() {
   while (!ok) {
     const double h = s.setup.integrator.frameTime / s.substeps;
     ok = true;
+    s.paceSum = 0.0;
     long steps = next->steps;
     long efficiency = next->sewingEfficiencySteps;
     nearColliderMask(s.state, s.setup.colliders, s.setup.collision.skinOffset, s.setup.integrator.frameTime,
@@ -281,7 +295,8 @@ FramePtr Solver::step() {
   }
 
   const SewingSettings& sew = s.setup.sewing;
-  if (sewing && sew.zipperRate > 0.0 && last.frame >= sew.schedule.rampFrames + sew.zipperAfterFrames) {
+  if (sewing) s.rampClock += std::max(kRampPaceFloor, s.paceSum / s.substeps);
+  if (sewing && sew.zipperRate > 0.0 && s.rampClock >= sew.schedule.rampFrames + sew.zipperAfterFrames) {
     s.welds.tighten(s.model.seamPairs, s.state.x, sew.zipperRate, sew.zipperReach);
   }
   next->frame = last.frame + 1;

@@ -1,15 +1,12 @@
 // Issue #6's drape acceptance on patterns nobody in this project wrote: each shared GarmentCode pattern,
 // meshed at the CLI's default 10 mm, sewn with the defaults (implicit Euler, five-spring sewing, the zipper)
 // onto the body it was made for, mean_all.obj. Every drape must settle, every seam close (gap ≤ 2 mm),
-// nothing may be inside the body and strain p95 must stay within 3 %. The flare skirt, the hoody and the
-// shirt also have at most 20 self-intersecting triangle pairs; the t-shirt does not yet (23 pairs:
-// docs/performance.md), so for it the count is only reported.
+// nothing may be inside the body, at most 20 triangle pairs may intersect and strain p95 must stay within 3 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <ostream>
 #include <string>
 
 #include "seamster/body/distance_field.h"
@@ -34,17 +31,10 @@ std::shared_ptr<const DistanceField> meanBody() {
   return field;
 }
 
-struct Drape {
-  const char* file;
-  bool untangled;  ///< at most 20 self-intersecting triangle pairs
-};
-
-void PrintTo(const Drape& drape, std::ostream* out) { *out << drape.file; }  // names it in gtest's output
-
-class SharedDrape : public ::testing::TestWithParam<Drape> {};
+class SharedDrape : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
-  const std::filesystem::path file = kShared / "patterns/garmentcode" / GetParam().file;
+  const std::filesystem::path file = kShared / "patterns/garmentcode" / GetParam();
   if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " absent";
   if (!std::filesystem::exists(kShared / "bodies/garmentcode/mean_all.obj")) GTEST_SKIP() << "mean_all.obj absent";
   const auto body = meanBody();
@@ -59,10 +49,8 @@ TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
   const FramePtr f = solver.run();
   const GarmentMeasures m = measureGarment(solver, *f);
   EXPECT_EQ(f->status, SimStatus::Settled) << "after " << f->frame << " frames";
-  if (GetParam().untangled) {
-    EXPECT_LE(m.selfIntersections, 20);
-  }
-  std::printf("%s: %d frames, %d self-intersecting pairs\n", GetParam().file, f->frame, m.selfIntersections);
+  std::printf("%s: %d frames, %d self-intersecting pairs\n", GetParam(), f->frame, m.selfIntersections);
+  EXPECT_LE(m.selfIntersections, 20);
   EXPECT_EQ(m.openSeamPairs, 0);
   EXPECT_LE(m.seamGapMax, 2e-3);
   EXPECT_EQ(m.penetratingVertices, 0) << "deepest " << m.penetrationMax;
@@ -70,17 +58,15 @@ TEST_P(SharedDrape, SewsOntoTheMeanBodyWithEverySeamClosed) {
   for (const Vec3& p : f->positions) ASSERT_TRUE(p.allFinite());
 }
 
-std::string garmentName(const ::testing::TestParamInfo<Drape>& param) {
-  const std::string file = param.param.file;
+std::string garmentName(const ::testing::TestParamInfo<const char*>& param) {
+  const std::string file = param.param;
   const std::string name = file.substr(0, file.find('_'));
   return name == "t-shirt" ? "tshirt" : name;
 }
 
 INSTANTIATE_TEST_SUITE_P(GarmentCode, SharedDrape,
-                         ::testing::Values(Drape{"flare_skirt_specification.json", true},
-                                           Drape{"hoody_mean_specification.json", true},
-                                           Drape{"shirt_mean_specification.json", true},
-                                           Drape{"t-shirt_specification.json", false}),
+                         ::testing::Values("flare_skirt_specification.json", "hoody_mean_specification.json",
+                                           "shirt_mean_specification.json", "t-shirt_specification.json"),
                          garmentName);
 
 }  // namespace

@@ -128,5 +128,28 @@ TEST(Scenes, XpbdHoldsTheTwoPanelSkirtOnTheHipsByFriction) {
   EXPECT_NEAR(top[1], top[0], 0.06) << "implicit Euler's waist at " << top[0] << " m, XPBD's at " << top[1];
 }
 
+TEST(Scenes, XpbdAtOneSweepSewsPanelsFarApartWithoutTanglingThem) {
+  // The two-panel skirt's seams start 395 mm apart, so sewing at the speed limit (0.12 m/s) outlasts the
+  // 45-frame ramp. On the frame clock the ramp reached full stiffness with the seams still far open, and XPBD's
+  // stiff sewing constraints yanked the seam edges while the limit held the panels back: 552 J of stretch,
+  // then strain p95 0.18 and 1,112 crossed triangle pairs at frame 150. The ramp's clock now slows with the
+  // limit (94 J at most, and the drape relaxes).
+  const auto field = defaultMannequinField();
+  if (!field) GTEST_SKIP() << "default mannequin absent from " SEAMSTER_BODIES;
+  SimSetup s = testing::patternSetup("scenes/skirt_two_panel_on_body.json", 30.0);
+  s.colliders.push_back(makeBodyCollider(field));
+  s.integrator = defaultIntegratorSettings(IntegratorKind::Xpbd);
+  s.integrator.substeps = 40;
+  s.integrator.iterations = 1;
+  s.stop.maxFrames = 300;
+  Solver solver(s);
+  const FramePtr f = solver.run();
+  ASSERT_NE(f->status, SimStatus::Failed);
+  const GarmentMeasures m = measureGarment(solver, *f);
+  EXPECT_EQ(m.openSeamPairs, 0);
+  EXPECT_EQ(m.selfIntersections, 0);
+  EXPECT_LE(m.strainP95, 0.03);
+}
+
 }  // namespace
 }  // namespace seamster::sim
