@@ -14,10 +14,11 @@ namespace {
 
 using namespace seamster;
 
-void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps, bool untilSettled = false) {
+void runSkirt(benchmark::State& state, sim::IntegratorKind kind, bool untilSettled = false) {
   sim::SimSetup setup = bench::loadScene("scenes/skirt_ten_panel.json", 14.0, true);
   setup.integrator = sim::defaultIntegratorSettings(kind);
-  setup.integrator.substeps = substeps;
+  setup.integrator.substeps = static_cast<int>(state.range(0));
+  if (state.range(1) > 0) setup.integrator.iterations = static_cast<int>(state.range(1));
   setup.stop.maxFrames = 1000;
   if (!untilSettled) setup.stop.settleFraction = 0.0;  // run all 1000 frames
   for (auto _ : state) {
@@ -40,24 +41,25 @@ void runSkirt(benchmark::State& state, sim::IntegratorKind kind, int substeps, b
 }
 
 void BM_TenPanelSkirt1000FramesXpbd(benchmark::State& state) {
-  runSkirt(state, sim::IntegratorKind::Xpbd, static_cast<int>(state.range(0)));
+  runSkirt(state, sim::IntegratorKind::Xpbd);
 }
 void BM_TenPanelSkirt1000FramesImplicitEuler(benchmark::State& state) {
-  runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)));
+  runSkirt(state, sim::IntegratorKind::ImplicitEuler);
 }
 
 // What a user waits for: the same run stopped by the solver's settle test (at most 1000 frames).
 void BM_TenPanelSkirtUntilSettledXpbd(benchmark::State& state) {
-  runSkirt(state, sim::IntegratorKind::Xpbd, static_cast<int>(state.range(0)), true);
+  runSkirt(state, sim::IntegratorKind::Xpbd, true);
 }
 void BM_TenPanelSkirtUntilSettledImplicitEuler(benchmark::State& state) {
-  runSkirt(state, sim::IntegratorKind::ImplicitEuler, static_cast<int>(state.range(0)), true);
+  runSkirt(state, sim::IntegratorKind::ImplicitEuler, true);
 }
 
-BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirtUntilSettledXpbd)->Arg(40)->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirtUntilSettledImplicitEuler)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+// Arguments: steps (substeps) per frame, then CG iteration cap or XPBD sweeps (0: the method's default).
+BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Args({40, 0})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Args({1, 0})->Args({1, 60})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirtUntilSettledXpbd)->Args({40, 0})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirtUntilSettledImplicitEuler)->Args({1, 0})->Args({1, 60})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
