@@ -57,9 +57,9 @@ void BM_TenPanelSkirtUntilSettledImplicitEuler(benchmark::State& state) {
 
 // Arguments: steps (substeps) per frame, then CG iteration cap or XPBD sweeps (0: the method's default).
 BENCHMARK(BM_TenPanelSkirt1000FramesXpbd)->Args({40, 0})->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Args({1, 0})->Args({1, 60})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirt1000FramesImplicitEuler)->Args({1, 0})->Args({1, 30})->Args({1, 15})->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_TenPanelSkirtUntilSettledXpbd)->Args({40, 0})->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_TenPanelSkirtUntilSettledImplicitEuler)->Args({1, 0})->Args({1, 60})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_TenPanelSkirtUntilSettledImplicitEuler)->Args({1, 0})->Args({1, 30})->Args({1, 15})->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

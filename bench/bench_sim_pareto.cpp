@@ -91,12 +91,14 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   };
   report("reference", refSetup.integrator, ref);
+  // The CG cap binds before the tolerance on cloth this stiff (docs/performance.md), so the sweep is over the
+  // cap; the tolerance stays at its default.
   for (int substeps : {1, 2, 4})
-    for (double tolerance : {1e-4, 1e-7}) {
+    for (int iterations : {15, 30, 200}) {
       sim::SimSetup s = base;
       s.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::ImplicitEuler);
       s.integrator.substeps = substeps;
-      s.integrator.tolerance = tolerance;
+      s.integrator.iterations = iterations;
       report("implicit-euler", s.integrator, simulate(s, frames, earlyFrame));
     }
   for (int substeps : {5, 10, 20, 40})

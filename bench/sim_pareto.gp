@@ -9,7 +9,7 @@ set grid
 set key bottom left
 set xlabel 'CPU time for the run (s)'
 set ylabel 'vertex RMS distance to reference at frame 15 (mm)'
-plot in using (strcol(1) eq 'implicit-euler' ? $7 : 1/0):($8 > 0 ? $8 : 1/0) with points pt 7 ps 1.5 title 'implicit Euler (substeps, tol)', \
+plot in using (strcol(1) eq 'implicit-euler' ? $7 : 1/0):($8 > 0 ? $8 : 1/0) with points pt 7 ps 1.5 title 'implicit Euler (substeps, CG cap)', \
      in using (strcol(1) eq 'xpbd' ? $7 : 1/0):($8 > 0 ? $8 : 1/0) with points pt 5 ps 1.5 title 'XPBD (substeps, sweeps)', \
      in using (strcol(1) eq 'reference' ? $7 : 1/0):(0.01) with points pt 9 ps 2 title 'reference (time; error 0)'
 set ylabel 'mean |strain - reference strain| at the end'

@@ -5,24 +5,33 @@
 #include <cmath>
 
 namespace seamster::sim {
-
 ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int maxIterations, double tolerance)
     : maxIterations_(std::max(1, maxIterations)), tolerance_(tolerance) {
   const int nv = model.vertexCount();
   const SpringSet& sp = model.springs;
   // Row r's off-diagonal entries are its incident springs in their fixed order, each with its other end.
   rowStart_.assign(static_cast<size_t>(nv) + 1, 0);
+  rowSplit_.assign(static_cast<size_t>(nv), 0);
   for (int r = 0; r < nv; ++r) {
     rowStart_[r + 1] = rowStart_[r] + static_cast<int>(model.incident[r].size());
-    for (int i : model.incident[r]) column_.push_back(sp.a[i] == r ? sp.b[i] : sp.a[i]);
+    for (int pass = 0; pass < 2; ++pass) {
+      if (pass == 1) rowSplit_[r] = static_cast<int>(column_.size());
+      for (int i : model.incident[r]) {
+        const int other = sp.a[i] == r ? sp.b[i] : sp.a[i];
+        if ((other < r) != (pass == 0)) continue;
+        rowSpring_.push_back(i);
+        column_.push_back(other);
+      }
+    }
   }
   springForce_.resize(static_cast<size_t>(sp.size()));
   springDx_.resize(static_cast<size_t>(sp.size()));
   springBlock_.resize(static_cast<size_t>(sp.size()));
   diagonal_.resize(static_cast<size_t>(nv));
-  preconditioner_.resize(static_cast<size_t>(nv));
+  inverseDiagonal_.resize(static_cast<size_t>(nv));
+  filteredDiagonal_.resize(static_cast<size_t>(nv));
   offDiagonal_.resize(column_.size());
-  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &filterNormal_, &filterSecond_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
+  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &t_, &xhat_, &filterNormal_, &filterSecond_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
   filterKind_.assign(static_cast<size_t>(nv), 0);
   pressed_.assign(static_cast<size_t>(nv), 0.0);
 }
@@ -47,18 +56,16 @@ void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs
       Mat3 diag = m * (1.0 + h * in.airDrag) * Mat3::Identity();
       Vec3 force = m * (in.gravity - in.airDrag * state.v[r]);
       Vec3 stiffnessTimesV = Vec3::Zero();
-      int k = rowStart_[r];
-      for (int i : in.model.incident[r]) {
+      for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) {
+        const int i = rowSpring_[k];
         const bool isA = sp.a[i] == r;
         const int other = column_[k];
         offDiagonal_[k] = springBlock_[i];
         diag -= springBlock_[i].matrix();
         force += isA ? springForce_[i] : Vec3(-springForce_[i]);
         stiffnessTimesV += springDx_[i] * (state.v[r] - state.v[other]);
-        ++k;
       }
       diagonal_[r] = diag;
-      preconditioner_[r] = diag.inverse();
       rhs_[r] = h * (force + h * stiffnessTimesV);
       // Filter: pinned vertices do not move; a resting contact pushed into its collider keeps Δv·n = 0.
       filterKind_[r] = 0;
@@ -85,17 +92,50 @@ void ImplicitEulerIntegrator::assemble(const ClothState& state, const StepInputs
           filterNormal_[r] = held[0];
         }
       }
+      // The filtered system's diagonal block S D S + (I − S), and its inverse for the triangular solves.
+      Mat3 S = Mat3::Identity();
+      for (int c = 0; c < 3; ++c) S.col(c) = filtered(r, Vec3::Unit(c));
+      filteredDiagonal_[r] = S * diag * S + (Mat3::Identity() - S);
+      inverseDiagonal_[r] = filteredDiagonal_[r].inverse();
     }
   });
 }
 
-void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool,
-                                      bool filter) const {
+void ImplicitEulerIntegrator::forwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const {
+  const int nv = static_cast<int>(u.size());
+  for (int r = 0; r < nv; ++r) {
+    Vec3 sum = u[r];
+    for (int k = rowStart_[r]; k < rowSplit_[r]; ++k) sum -= offDiagonal_[k] * out[column_[k]];
+    out[r] = inverseDiagonal_[r] * filtered(r, sum);
+  }
+}
+
+void ImplicitEulerIntegrator::backwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const {
+  for (int r = static_cast<int>(u.size()) - 1; r >= 0; --r) {
+    Vec3 sum = u[r];
+    for (int k = rowSplit_[r]; k < rowStart_[r + 1]; ++k) sum -= offDiagonal_[k] * out[column_[k]];
+    out[r] = inverseDiagonal_[r] * filtered(r, sum);
+  }
+}
+
+void ImplicitEulerIntegrator::transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out, WorkerPool& pool) {
+  // A = P + Pᵀ − D, so P⁻¹ A P⁻ᵀ v = t + P⁻¹ (v − D t) with t = P⁻ᵀ v.
+  backwardSolve(v, t_);
+  pool.parallelFor(static_cast<int>(v.size()), [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) out[r] = v[r] - filteredDiagonal_[r] * t_[r];
+  });
+  forwardSolve(out, out);
+  pool.parallelFor(static_cast<int>(v.size()), [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) out[r] += t_[r];
+  });
+}
+
+void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const {
   pool.parallelFor(static_cast<int>(p.size()), [&](int begin, int end) {
     for (int r = begin; r < end; ++r) {
       Vec3 sum = diagonal_[r] * p[r];
       for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) sum += offDiagonal_[k] * p[column_[k]];
-      out[r] = filter ? filtered(r, sum) : sum;
+      out[r] = sum;
     }
   });
 }
@@ -121,37 +161,45 @@ StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in
       }
     }
   });
-  multiply(dv_, q_, pool, false);
+  multiply(dv_, q_, pool);
   pool.parallelFor(nv, [&](int begin, int end) {
-    for (int v = begin; v < end; ++v) {
-      r_[v] = filtered(v, rhs_[v] - q_[v]);
-      c_[v] = filtered(v, preconditioner_[v] * r_[v]);
-    }
+    for (int v = begin; v < end; ++v) q_[v] = filtered(v, rhs_[v] - q_[v]);
   });
-  const double delta0 = pool.parallelSum(nv, [&](int v) { return r_[v].dot(preconditioner_[v] * r_[v]); });
-  double deltaNew = pool.parallelSum(nv, [&](int v) { return r_[v].dot(c_[v]); });
+  // Symmetric Gauss–Seidel preconditioning, M = P D⁻¹ Pᵀ with P = D + L the filtered system's lower block
+  // triangle, by Eisenstat's trick (Eisenstat 1981): CG runs on P⁻¹ A P⁻ᵀ x̂ = P⁻¹ r₀ preconditioned by D,
+  // whose product costs the two triangular solves of transformedMultiply and no product with A, and
+  // Δv = z + P⁻ᵀ x̂ at the end. The reference run takes half block Jacobi's time (docs/performance.md).
+  forwardSolve(q_, r_);
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) c_[v] = filteredDiagonal_[v] * r_[v];
+  });
+  for (Vec3& x : xhat_) x = Vec3::Zero();
+  const double delta0 = pool.parallelSum(nv, [&](int v) { return r_[v].dot(c_[v]); });
+  double deltaNew = delta0;
   StepReport report;
   const double threshold = tolerance_ * tolerance_ * delta0;
   while (deltaNew > threshold && report.iterations < maxIterations_) {
-    multiply(c_, q_, pool);
+    transformedMultiply(c_, q_, pool);
     const double cq = pool.parallelSum(nv, [&](int v) { return c_[v].dot(q_[v]); });
     if (!(cq > 0.0)) break;  // lost positive definiteness to round-off: keep the best iterate so far
     const double alpha = deltaNew / cq;
-    pool.parallelFor(nv, [&](int begin, int end) {
-      for (int v = begin; v < end; ++v) {
-        dv_[v] += alpha * c_[v];
-        r_[v] -= alpha * q_[v];
-        s_[v] = preconditioner_[v] * r_[v];
-      }
-    });
     const double deltaOld = deltaNew;
-    deltaNew = pool.parallelSum(nv, [&](int v) { return r_[v].dot(s_[v]); });
+    deltaNew = pool.parallelSum(nv, [&](int v) {
+      xhat_[v] += alpha * c_[v];
+      r_[v] -= alpha * q_[v];
+      s_[v] = filteredDiagonal_[v] * r_[v];
+      return r_[v].dot(s_[v]);
+    });
     const double beta = deltaNew / deltaOld;
     pool.parallelFor(nv, [&](int begin, int end) {
-      for (int v = begin; v < end; ++v) c_[v] = filtered(v, s_[v] + beta * c_[v]);
+      for (int v = begin; v < end; ++v) c_[v] = s_[v] + beta * c_[v];
     });
     ++report.iterations;
   }
+  backwardSolve(xhat_, q_);
+  pool.parallelFor(nv, [&](int begin, int end) {
+    for (int v = begin; v < end; ++v) dv_[v] += filtered(v, q_[v]);
+  });
   report.residual = delta0 > 0.0 ? std::sqrt(std::max(deltaNew, 0.0) / delta0) : 0.0;
   pool.parallelFor(nv, [&](int begin, int end) {
     for (int v = begin; v < end; ++v) {

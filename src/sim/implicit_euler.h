@@ -1,7 +1,8 @@
 // Backward Euler for the mass-spring cloth (Baraff & Witkin 1998): one Newton step of
 //   (M − h ∂f/∂v − h² ∂f/∂x) Δv = h (f₀ + h ∂f/∂x v₀),   v₁ = v₀ + Δv,   x₁ = x₀ + h v₁,
-// assembled as 3x3 blocks over the spring graph and solved by block-Jacobi preconditioned conjugate
-// gradients with constraint filtering (pinned vertices and resting contacts). The accurate reference.
+// assembled as 3x3 blocks over the spring graph and solved by conjugate gradients preconditioned by
+// symmetric block Gauss–Seidel, with constraint filtering (pinned vertices and resting contacts). The
+// accurate reference; at one step a frame and a low iteration cap also the fastest run (docs/performance.md).
 #pragma once
 
 #include <vector>
@@ -17,7 +18,14 @@ class ImplicitEulerIntegrator {
 
  private:
   void assemble(const ClothState& state, const StepInputs& in, double h);
-  void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool, bool filter = true) const;
+  /// out = A p, unfiltered (for the prescribed part z of Δv).
+  void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const;
+  /// out = P⁻¹ u and out = P⁻ᵀ u for P = D + L, the lower block triangle of the filtered system (in place
+  /// allowed). Sequential: each row needs the rows before it, so the result is the same for any thread count.
+  void forwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const;
+  void backwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const;
+  /// out = P⁻¹ A P⁻ᵀ v (Eisenstat 1981: two triangular solves, no product with A).
+  void transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out, WorkerPool& pool);
   /// S applied to one vertex's component: the part a constraint leaves free (inline: CG's inner loops).
   Vec3 filtered(int v, const Vec3& value) const {
     switch (filterKind_[v]) {
@@ -31,14 +39,15 @@ class ImplicitEulerIntegrator {
 
   int maxIterations_;
   double tolerance_;
-  // Sparsity: per row, one off-diagonal entry per incident spring (in ClothModel::incident's order), each
-  // with the spring's other end. Two springs between the same pair stay two entries: each keeps its form.
-  std::vector<int> rowStart_, column_;
+  // Sparsity: per row, one off-diagonal entry per incident spring, each with the spring's other end: first
+  // those to lower rows (to rowSplit_, the lower triangle), then those to higher rows, each part in
+  // ClothModel::incident's order. Two springs between the same pair stay two entries: each keeps its form.
+  std::vector<int> rowStart_, rowSplit_, rowSpring_, column_;
   // Per step.
   std::vector<Vec3> springForce_;
   std::vector<SpringBlock> springDx_, springBlock_, offDiagonal_;
-  std::vector<Mat3> diagonal_, preconditioner_;
-  std::vector<Vec3> rhs_, dv_, r_, c_, q_, s_;
+  std::vector<Mat3> diagonal_, filteredDiagonal_, inverseDiagonal_;
+  std::vector<Vec3> rhs_, dv_, r_, c_, q_, s_, t_, xhat_;
   std::vector<char> filterKind_;  ///< 0 free, 1 normal constrained, 2 fixed, 3 both normals of a crease
   std::vector<Vec3> filterNormal_, filterSecond_;  ///< the held directions (orthonormal for kind 3)
   std::vector<double> pressed_;  ///< the normal velocity each filtered contact was denied this step

@@ -39,7 +39,7 @@ class SelfCollision {
  public:
   /// The skin of the candidate lists, m: measured best of 1–4 mm on the ten-panel skirt (docs/performance.md,
   /// "Self-collision broad phase"); a larger skin lists more pairs, a smaller one builds the lists more often.
-  static constexpr double kDefaultSkin = 2e-3;
+  static constexpr double kDefaultSkin = 5e-3;
   /// Counts since construction, for benchmarks and tests.
   struct Counts {
     long passes = 0;

@@ -155,7 +155,7 @@ TEST(Determinism, GoldenHashOfAShortSewingRun) {
   SimSetup s = twoPanelSetup(5, 4, 0.03, 0.05);
   s.stop.maxFrames = 10;
   const FramePtr f = Solver(s).run();
-  EXPECT_EQ(positionHash(f->positions), 4227781666925634634ULL) << std::hex << positionHash(f->positions);
+  EXPECT_EQ(positionHash(f->positions), 6616331488175897790ULL) << std::hex << positionHash(f->positions);
 }
 
 }  // namespace
