@@ -37,8 +37,9 @@ namespace seamster::sim {
 
 class SelfCollision {
  public:
-  /// The skin of the candidate lists, m: measured best of 1–4 mm on the ten-panel skirt (docs/performance.md,
-  /// "Self-collision broad phase"); a larger skin lists more pairs, a smaller one builds the lists more often.
+  /// The skin of the candidate lists, m: a larger skin lists more pairs, a smaller one builds the lists more
+  /// often. 5 mm measured faster than 2 mm on the ten-panel skirt's 1000 frames, where the cloth rests for most
+  /// of them (docs/performance.md, "Self-collision broad phase").
   static constexpr double kDefaultSkin = 5e-3;
   /// Counts since construction, for benchmarks and tests.
   struct Counts {
