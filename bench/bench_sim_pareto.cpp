@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   // The CG cap binds before the tolerance on cloth this stiff (docs/performance.md), so the sweep is over the
   // cap; the tolerance stays at its default.
   for (int substeps : {1, 2, 4})
-    for (int iterations : {15, 30, 200}) {
+    for (int iterations : {15, 30, 100}) {
       sim::SimSetup s = base;
       s.integrator = sim::defaultIntegratorSettings(sim::IntegratorKind::ImplicitEuler);
       s.integrator.substeps = substeps;

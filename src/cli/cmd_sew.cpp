@@ -42,7 +42,7 @@ const std::vector<OptionSpec> kSewOptions = {
     {"edge-length", true, "mesh edge length in mm (default 10)"},
     {"max-frames", true, "frame limit (default 600; a frame is 1/30 s)"},
     {"substeps", true, "time steps per frame (default 2 implicit Euler, 20 XPBD)"},
-    {"iterations", true, "CG iteration cap (implicit Euler, default 200; 15 is fast) or XPBD sweeps (default 1)"},
+    {"iterations", true, "CG iteration cap (implicit Euler, default 100; 15 is fast) or XPBD sweeps (default 1)"},
     {"tolerance", true, "CG relative residual (implicit Euler, default 1e-7)"},
     {"no-self-collision", false, "skip cloth–cloth proximity (faster; for single-layer drapes)"},
     {"threads", true, "worker threads (default 1); results are identical for any count"},

@@ -23,7 +23,8 @@ struct IntegratorSettings {
   IntegratorKind kind = IntegratorKind::ImplicitEuler;
   double frameTime = 1.0 / 30.0;  ///< s; one frame of the series and of the settle test
   int substeps = 2;               ///< time steps per frame (implicit Euler) or XPBD substeps per frame
-  int iterations = 200;           ///< CG iteration cap (implicit Euler) or constraint sweeps per substep (XPBD)
+  int iterations = 100;           ///< CG iteration cap (implicit Euler) or constraint sweeps per substep (XPBD);
+                                  ///< 100 keeps tight garments uncrossed, 30 did not (docs/performance.md)
   double tolerance = 1e-7;        ///< CG relative residual (implicit Euler only); looser leaks momentum
                                   ///< into stressed, static cloth (measured: a 40 % seam mismatch drifts at 1e-5)
   double airDrag = 0.2;           ///< 1/s, drag on every mass point's absolute velocity (still air)
@@ -107,8 +108,8 @@ struct SimSetup {
   int vertexCount() const { return static_cast<int>(positions.size()); }
 };
 
-/// The knobs each method is meant to run with: implicit Euler 2 steps per frame and CG to 1e-7; XPBD 20
-/// substeps of one sweep each.
+/// The knobs each method is meant to run with: implicit Euler 2 steps per frame and CG to 1e-7 or 100
+/// iterations; XPBD 20 substeps of one sweep each.
 IntegratorSettings defaultIntegratorSettings(IntegratorKind kind);
 
 const char* toString(IntegratorKind kind);  ///< "implicit-euler", "xpbd"
