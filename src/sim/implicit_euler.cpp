@@ -31,7 +31,7 @@ ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int ma
   inverseDiagonal_.resize(static_cast<size_t>(nv));
   filteredDiagonal_.resize(static_cast<size_t>(nv));
   offDiagonal_.resize(column_.size());
-  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &t_, &xhat_, &filterNormal_, &filterSecond_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
+  for (auto* v : {&rhs_, &dv_, &r_, &c_, &q_, &s_, &t_, &y_, &xhat_, &filterNormal_, &filterSecond_}) v->assign(static_cast<size_t>(nv), Vec3::Zero());
   filterKind_.assign(static_cast<size_t>(nv), 0);
   pressed_.assign(static_cast<size_t>(nv), 0.0);
 }
@@ -118,16 +118,19 @@ void ImplicitEulerIntegrator::backwardSolve(const std::vector<Vec3>& u, std::vec
   }
 }
 
-void ImplicitEulerIntegrator::transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out, WorkerPool& pool) {
-  // A = P + Pᵀ − D, so P⁻¹ A P⁻ᵀ v = t + P⁻¹ (v − D t) with t = P⁻ᵀ v.
+double ImplicitEulerIntegrator::transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out) {
+  // A = P + Pᵀ − D, so P⁻¹ A P⁻ᵀ v = t + P⁻¹ (v − D t) with t = P⁻ᵀ v. The forward solve forms its right-hand
+  // side, adds t and sums v·out as it goes: work independent of the chain of rows, so it is nearly free.
   backwardSolve(v, t_);
-  pool.parallelFor(static_cast<int>(v.size()), [&](int begin, int end) {
-    for (int r = begin; r < end; ++r) out[r] = v[r] - filteredDiagonal_[r] * t_[r];
-  });
-  forwardSolve(out, out);
-  pool.parallelFor(static_cast<int>(v.size()), [&](int begin, int end) {
-    for (int r = begin; r < end; ++r) out[r] += t_[r];
-  });
+  double dot = 0.0;
+  for (int r = 0; r < static_cast<int>(v.size()); ++r) {
+    Vec3 sum = v[r] - filteredDiagonal_[r] * t_[r];
+    for (int k = rowStart_[r]; k < rowSplit_[r]; ++k) sum -= offDiagonal_[k] * y_[column_[k]];
+    y_[r] = inverseDiagonal_[r] * filtered(r, sum);
+    out[r] = y_[r] + t_[r];
+    dot += v[r].dot(out[r]);
+  }
+  return dot;
 }
 
 void ImplicitEulerIntegrator::multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const {
@@ -179,8 +182,7 @@ StepReport ImplicitEulerIntegrator::step(ClothState& state, const StepInputs& in
   StepReport report;
   const double threshold = tolerance_ * tolerance_ * delta0;
   while (deltaNew > threshold && report.iterations < maxIterations_) {
-    transformedMultiply(c_, q_, pool);
-    const double cq = pool.parallelSum(nv, [&](int v) { return c_[v].dot(q_[v]); });
+    const double cq = transformedMultiply(c_, q_);
     if (!(cq > 0.0)) break;  // lost positive definiteness to round-off: keep the best iterate so far
     const double alpha = deltaNew / cq;
     const double deltaOld = deltaNew;

@@ -20,12 +20,12 @@ class ImplicitEulerIntegrator {
   void assemble(const ClothState& state, const StepInputs& in, double h);
   /// out = A p, unfiltered (for the prescribed part z of Δv).
   void multiply(const std::vector<Vec3>& p, std::vector<Vec3>& out, WorkerPool& pool) const;
-  /// out = P⁻¹ u and out = P⁻ᵀ u for P = D + L, the lower block triangle of the filtered system (in place
-  /// allowed). Sequential: each row needs the rows before it, so the result is the same for any thread count.
+  /// out = P⁻¹ u and out = P⁻ᵀ u for P = D + L, the lower block triangle of the filtered system. Sequential:
+  /// each row needs the rows before it, so the result is the same for any thread count.
   void forwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const;
   void backwardSolve(const std::vector<Vec3>& u, std::vector<Vec3>& out) const;
-  /// out = P⁻¹ A P⁻ᵀ v (Eisenstat 1981: two triangular solves, no product with A).
-  void transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out, WorkerPool& pool);
+  /// out = P⁻¹ A P⁻ᵀ v (Eisenstat 1981: two triangular solves, no product with A); returns v·out.
+  double transformedMultiply(const std::vector<Vec3>& v, std::vector<Vec3>& out);
   /// S applied to one vertex's component: the part a constraint leaves free (inline: CG's inner loops).
   Vec3 filtered(int v, const Vec3& value) const {
     switch (filterKind_[v]) {
@@ -47,7 +47,7 @@ class ImplicitEulerIntegrator {
   std::vector<Vec3> springForce_;
   std::vector<SpringBlock> springDx_, springBlock_, offDiagonal_;
   std::vector<Mat3> diagonal_, filteredDiagonal_, inverseDiagonal_;
-  std::vector<Vec3> rhs_, dv_, r_, c_, q_, s_, t_, xhat_;
+  std::vector<Vec3> rhs_, dv_, r_, c_, q_, s_, t_, y_, xhat_;
   std::vector<char> filterKind_;  ///< 0 free, 1 normal constrained, 2 fixed, 3 both normals of a crease
   std::vector<Vec3> filterNormal_, filterSecond_;  ///< the held directions (orthonormal for kind 3)
   std::vector<double> pressed_;  ///< the normal velocity each filtered contact was denied this step
