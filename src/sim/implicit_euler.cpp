@@ -5,11 +5,13 @@
 #include <cmath>
 
 namespace seamster::sim {
+
 ImplicitEulerIntegrator::ImplicitEulerIntegrator(const ClothModel& model, int maxIterations, double tolerance)
     : maxIterations_(std::max(1, maxIterations)), tolerance_(tolerance) {
   const int nv = model.vertexCount();
   const SpringSet& sp = model.springs;
-  // Row r's off-diagonal entries are its incident springs in their fixed order, each with its other end.
+  // Row r's off-diagonal entries are its incident springs, each with its other end: those to lower rows (the
+  // lower triangle, up to rowSplit_), then those to higher rows, each part in the fixed incident order.
   rowStart_.assign(static_cast<size_t>(nv) + 1, 0);
   rowSplit_.assign(static_cast<size_t>(nv), 0);
   for (int r = 0; r < nv; ++r) {
